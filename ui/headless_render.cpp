@@ -107,7 +107,8 @@ int benchmark(const RenderRequest& request) {
   const RotationBenchmarkResult r = run_rotation_benchmark(data, settings);
   std::printf("rotation benchmark: %d frames at %dx%d, level of detail %s\n", r.frames,
               r.size.width(), r.size.height(), request.level_of_detail ? "on" : "off");
-  std::printf("  track samples %zu, polyline vertices drawn %zu\n", r.track_points, r.drawn_points);
+  std::printf("  track samples %zu, polyline vertices drawn %zu, rendered at %dx%d\n",
+              r.track_points, r.drawn_points, r.render_size.width(), r.render_size.height());
   std::printf("  mean %.1f fps, median frame %.1f ms, slowest %.1f ms\n", r.mean_fps,
               r.median_frame_ms, r.slowest_frame_ms);
   return 0;

@@ -124,5 +124,38 @@ TEST(Track3dView, ClickOnTheTrackMovesTheTimeCursorAndColouringChangesThePicture
   EXPECT_NE(by_mode, by_uncertainty);
 }
 
+// The angle a drag turns the camera through, from press to release.
+double drag_angle_deg(Fixture& f, bool reduce_resolution, QSize* size_while_dragging) {
+  VtkViewWidget* widget = f.view.vtk_widget();
+  widget->set_reduce_resolution_while_dragging(reduce_resolution);
+  const CameraPose before = f.view.scene().camera_pose();
+  QTest::mousePress(widget, Qt::LeftButton, {}, QPoint(300, 300));
+  for (int step = 1; step <= 8; ++step) QTest::mouseMove(widget, QPoint(300 + 10 * step, 300));
+  *size_while_dragging = widget->render_size_px();
+  QTest::mouseRelease(widget, Qt::LeftButton, {}, QPoint(380, 300));
+  const CameraPose after = f.view.scene().camera_pose();
+  const Eigen::Vector3d a = (before.position - before.focal_point).normalized();
+  const Eigen::Vector3d b = (after.position - after.focal_point).normalized();
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180 / M_PI;
+}
+
+TEST(Track3dView, DraggingRendersFewerPixelsWithoutChangingHowFarTheCameraTurns) {
+  Fixture reduced;
+  const double ratio = reduced.view.vtk_widget()->devicePixelRatioF();
+  const QSize full_px = reduced.view.vtk_widget()->size() * ratio;
+  QSize dragging_px;
+  const double reduced_deg = drag_angle_deg(reduced, true, &dragging_px);
+  EXPECT_LE(dragging_px.width() * dragging_px.height(), VtkViewWidget::kInteractivePixelBudget);
+  EXPECT_GT(dragging_px.width(), full_px.width() / 3);
+  EXPECT_EQ(reduced.view.vtk_widget()->render_size_px(), full_px);  // full again on release
+
+  Fixture plain;
+  QSize plain_px;
+  const double plain_deg = drag_angle_deg(plain, false, &plain_px);
+  EXPECT_EQ(plain_px, full_px);
+  EXPECT_GT(plain_deg, 5.0);
+  EXPECT_NEAR(reduced_deg, plain_deg, 0.1 * plain_deg);  // no jump when the scale changes
+}
+
 }  // namespace
 }  // namespace divenav::ui

@@ -54,7 +54,12 @@ RotationBenchmarkResult run_rotation_benchmark(const std::shared_ptr<const DiveD
   }
   scene.reset_camera();
   timed_frame_ms(widget);  // sizes the renderer, so the LOD tolerance uses the real viewport
-  if (settings.level_of_detail) scene.set_interactive(true, 1.0);
+  if (settings.level_of_detail) {
+    // As the 3-D view does while the user drags: fewer pixels, then a matching level of detail.
+    widget.set_interactive(true);
+    timed_frame_ms(widget);
+    scene.set_interactive(true, 1.0);
+  }
 
   vtkCamera* camera = scene.renderer()->GetActiveCamera();
   const int total = settings.warmup_frames + settings.frames;
@@ -70,6 +75,7 @@ RotationBenchmarkResult run_rotation_benchmark(const std::shared_ptr<const DiveD
   result.size = settings.size;
   result.track_points = data->track.size();
   result.drawn_points = scene.drawn_point_count();
+  result.render_size = widget.render_size_px();
   const double total_ms = std::accumulate(frame_ms.begin(), frame_ms.end(), 0.0);
   result.mean_fps = total_ms > 0 ? 1000.0 * frame_ms.size() / total_ms : 0.0;
   std::sort(frame_ms.begin(), frame_ms.end());

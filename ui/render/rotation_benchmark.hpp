@@ -25,6 +25,7 @@ struct RotationBenchmarkResult {
   std::size_t track_points = 0;  // samples in the track
   std::size_t drawn_points = 0;  // polyline vertices drawn while rotating
   QSize size;
+  QSize render_size;  // what VTK rendered while rotating (scaled up to `size` on screen)
 };
 
 [[nodiscard]] RotationBenchmarkResult run_rotation_benchmark(

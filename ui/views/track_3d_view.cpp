@@ -94,6 +94,7 @@ Track3dView::Track3dView(DiveDocument* document, TimeCursor* cursor, QWidget* pa
     emit settings_changed();
   });
   connect(reset, &QPushButton::clicked, this, &Track3dView::reset_view);
+  vtk_->set_reduce_resolution_while_dragging(true);  // rotating a long track stays fluid
   connect(vtk_, &VtkViewWidget::interaction_started, this, &Track3dView::begin_interaction);
   connect(vtk_, &VtkViewWidget::interaction_finished, this, &Track3dView::end_interaction);
   connect(vtk_, &VtkViewWidget::clicked, this, &Track3dView::on_clicked);

@@ -11,6 +11,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>  // also the GL enums (Qt's qopengl.h); VTK's GLEW header is not used
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 
 namespace divenav::ui {
@@ -27,6 +28,8 @@ struct VtkViewWidget::Impl {
   bool render_needed = true;  // false when an interactor render already filled the frame
   bool in_paint = false;
   int buttons_down = 0;
+  double render_scale = 1.0;  // VTK's picture size / the widget's, below 1 while interactive
+  bool reduce_while_dragging = false;
   QPointF press_position;
 };
 
@@ -119,13 +122,48 @@ void VtkViewWidget::initializeGL() {
   update_vtk_size();
 }
 
+void VtkViewWidget::set_reduce_resolution_while_dragging(bool reduce) {
+  impl_->reduce_while_dragging = reduce;
+}
+
+void VtkViewWidget::set_interactive(bool interactive) {
+  double scale = 1.0;
+  if (interactive) {
+    const double ratio = devicePixelRatioF();
+    const double pixels = width() * ratio * height() * ratio;
+    if (pixels > kInteractivePixelBudget) scale = std::sqrt(kInteractivePixelBudget / pixels);
+  }
+  if (scale == impl_->render_scale) return;
+  // Mid-drag, the interactor style measures motion from the last event position, which the next
+  // event takes from the current one: keep it in the new pixels, or the camera jumps.
+  const double factor = scale / impl_->render_scale;
+  vtkRenderWindowInteractor* interactor = impl_->interactor.Get();
+  const int* now = interactor->GetEventPosition();
+  interactor->SetEventPosition(static_cast<int>(std::lround(now[0] * factor)),
+                               static_cast<int>(std::lround(now[1] * factor)));
+  impl_->render_scale = scale;
+  update_vtk_size();
+}
+
+QSize VtkViewWidget::render_size_px() const {
+  const int* size = impl_->window->GetSize();
+  return {size[0], size[1]};
+}
+
 void VtkViewWidget::update_vtk_size() {
-  const double ratio = devicePixelRatioF();
-  const int width_px = static_cast<int>(std::lround(width() * ratio));
-  const int height_px = static_cast<int>(std::lround(height() * ratio));
+  // Device pixels times the interactive reduction; the DPI follows so text keeps its size.
+  const double scale = devicePixelRatioF() * impl_->render_scale;
+  // Reduced sizes round down, to stay within the pixel budget.
+  const auto to_px = [this, scale](int logical) {
+    const double px = logical * scale;
+    return std::max(1,
+                    static_cast<int>(impl_->render_scale < 1.0 ? std::floor(px) : std::lround(px)));
+  };
+  const int width_px = to_px(width());
+  const int height_px = to_px(height());
   impl_->interactor->UpdateSize(width_px, height_px);
   impl_->window->SetSize(width_px, height_px);
-  impl_->window->SetDPI(static_cast<int>(std::lround(72.0 * ratio)));
+  impl_->window->SetDPI(std::max(1, static_cast<int>(std::lround(72.0 * scale))));
   impl_->render_needed = true;
 }
 
@@ -167,7 +205,8 @@ void VtkViewWidget::paintGL() {
 
 void VtkViewWidget::forward_mouse_position(const QPointF& position, Qt::KeyboardModifiers modifiers,
                                            int repeat) {
-  const double ratio = devicePixelRatioF();
+  // In VTK's pixels, which are fewer than the widget's while interactive.
+  const double ratio = devicePixelRatioF() * impl_->render_scale;
   impl_->interactor->SetAltKey(modifiers.testFlag(Qt::AltModifier) ? 1 : 0);
   impl_->interactor->SetEventInformationFlipY(static_cast<int>(std::lround(position.x() * ratio)),
                                               static_cast<int>(std::lround(position.y() * ratio)),
@@ -229,6 +268,7 @@ void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
   forward_mouse_position(event->position(), event->modifiers());
   impl_->interactor->InvokeEvent(vtk_event, event);
   if (impl_->buttons_down > 0 && --impl_->buttons_down == 0) {
+    set_interactive(false);
     emit interaction_finished();
     const QPointF moved = event->position() - impl_->press_position;
     if (event->button() == Qt::LeftButton && std::hypot(moved.x(), moved.y()) < kClickSlop_px) {
@@ -239,6 +279,10 @@ void VtkViewWidget::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void VtkViewWidget::mouseMoveEvent(QMouseEvent* event) {
+  if (impl_->buttons_down > 0 && impl_->reduce_while_dragging && impl_->render_scale == 1.0) {
+    const QPointF moved = event->position() - impl_->press_position;
+    if (std::hypot(moved.x(), moved.y()) >= kClickSlop_px) set_interactive(true);
+  }
   forward_mouse_position(event->position(), event->modifiers());
   impl_->interactor->InvokeEvent(vtkCommand::MouseMoveEvent, event);
 }

@@ -26,6 +26,16 @@ class VtkViewWidget : public QOpenGLWidget {
   // The scene changed: render it at the next paint.
   void request_render();
 
+  // While the user drags, software OpenGL is bound by the pixels it fills, not by the geometry:
+  // render into at most kInteractivePixelBudget pixels and scale the picture up to the widget
+  // (like ParaView's image reduction); back at full resolution when the interaction ends.
+  // A click does not change the resolution, only a drag does, when reduction is on.
+  static constexpr int kInteractivePixelBudget = 256 * 1024;
+  void set_reduce_resolution_while_dragging(bool reduce);
+  void set_interactive(bool interactive);
+  // The size VTK renders at, in device pixels (smaller than the widget while interactive).
+  [[nodiscard]] QSize render_size_px() const;
+
  signals:
   // A mouse button went down / the last one came up: the scene may switch level of detail.
   void interaction_started();
