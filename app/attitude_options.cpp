@@ -16,8 +16,9 @@ std::vector<AttitudeMethod> attitude_methods_option(const Arguments& args, bool 
   return {*method};
 }
 
-AttitudeSettings attitude_settings_options(const Arguments& args) {
+AttitudeSettings attitude_settings_options(const Arguments& args, const SensorLog& log) {
   AttitudeSettings settings;
+  settings.strapdown.sampling = rate_sampling_for(log);
   settings.setup.declination_deg = args.number_or("declination", 0.0);
   if (args.value("magnetometer-lag-ms")) {
     settings.setup.magnetometer_lag_s = args.number_or("magnetometer-lag-ms", 0.0) / 1000.0;

@@ -13,7 +13,9 @@ namespace divenav::cli {
 [[nodiscard]] std::vector<AttitudeMethod> attitude_methods_option(const Arguments& args,
                                                                   bool allow_all);
 
-// --declination DEG and --magnetometer-lag-ms MS (absent: measured on the log).
-[[nodiscard]] AttitudeSettings attitude_settings_options(const Arguments& args);
+// --declination DEG and --magnetometer-lag-ms MS (absent: measured on the log), and the rate
+// sampling the log's timing asks for (as `divenav process` uses it).
+[[nodiscard]] AttitudeSettings attitude_settings_options(const Arguments& args,
+                                                         const SensorLog& log);
 
 }  // namespace divenav::cli

@@ -77,8 +77,8 @@ int run_attitude(const std::vector<std::string>& words) {
   const Arguments args(words, {"method", "out", "declination", "magnetometer-lag-ms"}, {});
   if (args.positional().size() != 1) throw std::invalid_argument("needs one LOG file");
   const AttitudeMethod method = attitude_methods_option(args, false).front();
-  const AttitudeSettings settings = attitude_settings_options(args);
   const SensorLog log = read_sensor_log(args.positional()[0]);
+  const AttitudeSettings settings = attitude_settings_options(args, log);
   const AttitudeEstimate estimate = estimate_attitude(log, method, settings);
   print_summary(estimate);
   if (const auto out = args.value("out")) {

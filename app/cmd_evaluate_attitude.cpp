@@ -1,6 +1,7 @@
 // divenav evaluate-attitude LOG TRUTH: scores the orientation methods against a reference
 // orientation file (BROAD's optical truth, the simulator's truth.csv) with the BROAD metrics.
-// scripts/broad_table.sh runs it over the BROAD trials to regenerate docs/benchmarks-attitude.md.
+// scripts/attitude_figures.sh runs it over the BROAD trials and simulated dives to regenerate
+// docs/benchmarks-attitude.md.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include "arguments.hpp"
 #include "attitude/attitude_evaluation.hpp"
 #include "attitude_options.hpp"
+#include "calib/navigation_calibration.hpp"
 #include "command_registry.hpp"
 #include "io/log_reader.hpp"
 
@@ -48,15 +50,24 @@ void print_text(const std::string& trial, const AttitudeEvaluation& evaluation) 
 
 int run_evaluate_attitude(const std::vector<std::string>& words) {
   const Arguments args(words, {"method", "format", "declination", "magnetometer-lag-ms"},
-                       {"no-header"});
+                       {"no-header", "calibrate"});
   if (args.positional().size() != 2) throw std::invalid_argument("needs a LOG and a TRUTH file");
   const std::string format = args.value_or("format", "text");
   if (format != "text" && format != "csv") throw std::invalid_argument("--format is text or csv");
   const std::vector<AttitudeMethod> methods = attitude_methods_option(args, true);
-  const SensorLog log = read_sensor_log(args.positional()[0]);
+  SensorLog log = read_sensor_log(args.positional()[0]);
+  if (args.flag("calibrate")) {
+    // Score what `divenav process` would estimate: the same device calibration first.
+    NavigationCalibration calibration = calibrate_for_navigation(log);
+    for (const std::string& note : calibration.calibration.report.notes)
+      std::fprintf(stderr, "calibration: %s\n", note.c_str());
+    if (calibration.mag_uncalibrated)
+      std::fprintf(stderr, "calibration: magnetometer hard iron not estimated\n");
+    log = std::move(calibration.calibrated);
+  }
   const OrientationTruth truth = read_orientation_truth(args.positional()[1]);
   const AttitudeEvaluation evaluation =
-      evaluate_attitude(log, truth, methods, attitude_settings_options(args));
+      evaluate_attitude(log, truth, methods, attitude_settings_options(args, log));
   std::string trial = std::filesystem::path(args.positional()[0]).filename().string();
   for (const char* suffix : {".gz", ".csv"}) {
     if (trial.size() > std::string(suffix).size() && trial.ends_with(suffix))
@@ -74,8 +85,10 @@ const CommandRegistration kRegistration{
     "evaluate-attitude",
     {"score the orientation methods against a reference orientation (BROAD metrics)",
      "divenav evaluate-attitude LOG TRUTH [--method NAME|best|all] [--format text|csv] "
-     "[--no-header] "
-     "[--declination DEG] [--magnetometer-lag-ms MS]",
+     "[--no-header] [--calibrate] "
+     "[--declination DEG] [--magnetometer-lag-ms MS]\n"
+     "  --calibrate  apply the device calibration `divenav process` applies (gyro bias, "
+     "accelerometer, magnetometer hard/soft iron from the log's rests and figure-eight) first",
      run_evaluate_attitude}};
 
 }  // namespace

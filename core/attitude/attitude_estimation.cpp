@@ -75,6 +75,11 @@ void take_ekf(EkfRun run, AttitudeEstimate& estimate) {
 
 }  // namespace
 
+RateSampling rate_sampling_for(const SensorLog& log) {
+  return log.meta("sample_timing").value_or("") == "instantaneous" ? RateSampling::step_mean
+                                                                   : RateSampling::step_end;
+}
+
 std::string_view to_string(AttitudeMethod method) {
   for (const auto& [value, name] : kNames) {
     if (value == method) return name;

@@ -49,6 +49,11 @@ struct AttitudeSettings {
   SmootherSettings smoother;
 };
 
+// The rate sampling a log's timing asks for: the mean of the two end rates for instantaneous
+// samples (metadata `sample_timing: instantaneous`, the simulator's), the end sample otherwise
+// (interval means, the usual IMU output).
+[[nodiscard]] RateSampling rate_sampling_for(const SensorLog& log);
+
 struct AttitudeEstimate {
   AttitudeMethod method = kBestAttitudeMethod;
   std::vector<Eigen::Quaterniond> device_to_enu;  // one per log row

@@ -10,7 +10,7 @@
 #include "pipeline/depth_from_pressure.hpp"
 #include "attitude/attitude_estimation.hpp"
 #include "attitude/compass.hpp"
-#include "calib/device_calibration.hpp"
+#include "calib/navigation_calibration.hpp"
 #include "modes/mode_detector.hpp"
 #include "pipeline/imu_rows.hpp"
 #include "position/foot_zupt.hpp"
@@ -131,19 +131,11 @@ void estimate_depth(Context& c) {
 // Gyro bias, accelerometer bias/scale and magnetometer hard/soft iron from the log itself
 // (rests, the surface figure-eight); what the data cannot support is reported, not guessed.
 void calibrate(Context& c) {
-  c.calibrated = c.log;
-  // For navigation a looser fit is still far better than none (a phone's 20 µT of hard iron
-  // against a 19 µT horizontal field is tens of degrees of heading): accept standard errors up
-  // to the calibration issue's own tolerance (1 µT, 2 %), not the strict defaults meant for a
-  // device profile.
-  CalibrationSettings settings;
-  settings.mag.max_hard_iron_sigma_uT = 1.0;
-  settings.mag.max_soft_iron_sigma = 0.02;
-  const DeviceCalibration calibration = calibrate_device(c.log, settings);
-  if (calibration.estimated.any()) apply_calibration(c.calibrated, calibration);
-  for (const auto& note : calibration.report.notes) c.summary.warnings.push_back("calibration: " + note);
-  if (c.log.has_mag() && !calibration.estimated.mag_hard_iron) {
-    c.mag_uncalibrated = true;
+  NavigationCalibration calibration = calibrate_for_navigation(c.log);
+  c.calibrated = std::move(calibration.calibrated);
+  for (const auto& note : calibration.calibration.report.notes) c.summary.warnings.push_back("calibration: " + note);
+  c.mag_uncalibrated = calibration.mag_uncalibrated;
+  if (c.mag_uncalibrated) {
     c.summary.warnings.push_back(
         "magnetometer not calibrated (no usable calibration motion): headings may be biased by "
         "tens of degrees; the ellipses allow for it");
@@ -194,9 +186,7 @@ void estimate_orientation(Context& c) {
   }
   // Instantaneous samples (the simulator's, or a device that says so) integrate best with the
   // mean of the two end rates; interval means with the end sample.
-  if (c.log.meta("sample_timing").value_or("") == "instantaneous") {
-    settings.strapdown.sampling = RateSampling::step_mean;
-  }
+  settings.strapdown.sampling = rate_sampling_for(c.log);
   if (c.settings.platform == Platform::vehicle && !c.settings.attitude_method) {
     integrate_vehicle_attitude(c);
     return;

@@ -1,0 +1,73 @@
+// The calibration `divenav process` applies before estimating the orientation, and scoring the
+// methods on a simulated dive after it (what `divenav evaluate-attitude --calibrate` reports).
+#include "calib/navigation_calibration.hpp"
+
+#include <gtest/gtest.h>
+
+#include "attitude/attitude_evaluation.hpp"
+#include "sim/simulator.hpp"
+
+namespace divenav {
+namespace {
+
+Simulation short_dive(const std::string& grade) {
+  SimulationSettings settings;
+  settings.scenario.name = "dive";
+  settings.scenario.seed = 1;
+  settings.scenario.duration_s = 420.0;  // the shortest dive: surface figure-eight included
+  settings.grade = grade;
+  return simulate(settings);
+}
+
+OrientationTruth truth_of(const Simulation& sim) {
+  OrientationTruth truth;
+  truth.source = "simulation";
+  for (const TruthState& state : sim.truth.states) {
+    truth.t_s.push_back(state.t_s);
+    truth.device_to_enu.push_back(state.device_to_enu);
+    truth.moving.push_back(1);
+    truth.lines.push_back(truth.lines.size() + 2);
+  }
+  return truth;
+}
+
+double smoother_heading_rmse_deg(const SensorLog& log, const Simulation& sim) {
+  AttitudeSettings settings;
+  settings.setup.declination_deg = sim.settings.field.declination_deg;
+  settings.strapdown.sampling = rate_sampling_for(log);
+  const AttitudeEvaluation evaluation =
+      evaluate_attitude(log, truth_of(sim), {AttitudeMethod::smoother}, settings);
+  return evaluation.scores.front().rmse.heading_deg;
+}
+
+TEST(NavigationCalibration, MakesTheSimulatedCompassUsableAndLeavesTheInputAlone) {
+  const Simulation sim = short_dive("mems-good");
+  const NavigationCalibration calibration = calibrate_for_navigation(sim.log);
+  EXPECT_TRUE(calibration.calibration.estimated.mag_hard_iron);
+  EXPECT_FALSE(calibration.mag_uncalibrated);
+  EXPECT_TRUE(calibration.calibrated.meta("calibration").has_value());
+  EXPECT_FALSE(sim.log.meta("calibration").has_value());
+  // The drawn hard iron turns the uncorrected compass by degrees; after the figure-eight fit the
+  // heading is within the mems-good grade's fraction of a degree.
+  const double raw_deg = smoother_heading_rmse_deg(sim.log, sim);
+  const double calibrated_deg = smoother_heading_rmse_deg(calibration.calibrated, sim);
+  EXPECT_GT(raw_deg, 2.0);
+  EXPECT_LT(calibrated_deg, 1.0);
+}
+
+TEST(NavigationCalibration, AcceptsLooserMagnetometerFitsThanADeviceProfile) {
+  const CalibrationSettings strict;
+  const CalibrationSettings navigation = navigation_calibration_settings();
+  EXPECT_GT(navigation.mag.max_hard_iron_sigma_uT, strict.mag.max_hard_iron_sigma_uT);
+  EXPECT_GT(navigation.mag.max_soft_iron_sigma, strict.mag.max_soft_iron_sigma);
+}
+
+TEST(NavigationCalibration, RateSamplingFollowsTheLogTiming) {
+  SensorLog log;
+  EXPECT_EQ(rate_sampling_for(log), RateSampling::step_end);  // interval means, the usual IMU
+  log.metadata["sample_timing"] = "instantaneous";            // the simulator's
+  EXPECT_EQ(rate_sampling_for(log), RateSampling::step_mean);
+}
+
+}  // namespace
+}  // namespace divenav
