@@ -23,7 +23,8 @@ double gain(double elapsed_s, double time_constant_s) {
   if (!(time_constant_s > 0.0)) return 1.0;
   const double x = elapsed_s / time_constant_s;
   // 1 − e^(−x), by its series for the small steps of every sample.
-  return x < 0.01 ? x * (1.0 - x / 2.0 * (1.0 - x / 3.0 * (1.0 - x / 4.0))) : 1.0 - std::exp(-x);
+  return x < 0.01 ? x * (1.0 - x * 0.5 * (1.0 - x * (1.0 / 3.0) * (1.0 - x * 0.25)))
+                  : 1.0 - std::exp(-x);
 }
 
 // Heading uncertainty of the filter (docs/benchmarks-attitude.md, "uncertainty"): a random part

@@ -67,7 +67,8 @@ PredictedStep predict_step(const AttitudeState& state, const Matrix6d& covarianc
   step.state.gyro_bias_radps = state.gyro_bias_radps;
   step.rotation_transpose = delta.conjugate().toRotationMatrix();
   step.dt_s = dt_s;
-  step.cross = times_transition_transpose(step, covariance);
+  // Written in place: a returned 6×6 copied into the member was a tenth of the step's time.
+  times_transition_transpose(step, covariance, step.cross);
   // Φ·X with Φ = [[Rᵀ, −dt I], [0, I]]: top rows Rᵀ·X_top − dt·X_bottom, bottom rows unchanged.
   step.covariance.topRows<3>().noalias() = step.rotation_transpose * step.cross.topRows<3>();
   step.covariance.topRows<3>() -= dt_s * step.cross.bottomRows<3>();
@@ -77,13 +78,11 @@ PredictedStep predict_step(const AttitudeState& state, const Matrix6d& covarianc
   return step;
 }
 
-Matrix6d times_transition_transpose(const PredictedStep& step, const Matrix6d& m) {
+void times_transition_transpose(const PredictedStep& step, const Matrix6d& m, Matrix6d& out) {
   // Φᵀ = [[R, 0], [−dt I, I]]: columns of M·Φᵀ are [M_θ·R − dt·M_b, M_b] blockwise.
-  Matrix6d out;
   out.leftCols<3>().noalias() = m.leftCols<3>() * step.rotation_transpose.transpose();
   out.leftCols<3>() -= step.dt_s * m.rightCols<3>();
   out.rightCols<3>() = m.rightCols<3>();
-  return out;
 }
 
 AttitudeState inject(const AttitudeState& state, const Vector6d& error) {

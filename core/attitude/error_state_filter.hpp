@@ -65,8 +65,8 @@ struct PredictedStep {
                                          const Eigen::Vector3d& gyro_radps, double dt_s,
                                          const ProcessNoise& noise);
 
-// M·Φᵀ.
-[[nodiscard]] Matrix6d times_transition_transpose(const PredictedStep& step, const Matrix6d& m);
+// out = M·Φᵀ (`out` must not be `m`).
+void times_transition_transpose(const PredictedStep& step, const Matrix6d& m, Matrix6d& out);
 
 // x ⊕ δx and x_a ⊖ x_b (the error that turns x_b into x_a).
 [[nodiscard]] AttitudeState inject(const AttitudeState& state, const Vector6d& error);

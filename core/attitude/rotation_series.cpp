@@ -15,10 +15,16 @@ Eigen::Quaterniond exp_rotation(const Eigen::Vector3d& rotation_rad) {
   const double angle2 = rotation_rad.squaredNorm();
   if (angle2 < kExpSeriesLimit2) {
     // cos(θ/2) and sin(θ/2)/θ to the θ⁸ term: the next terms are below 1e-17 at θ = 0.1.
+    // Constant reciprocals, not divisions: the chain of divisions was a third of this function's
+    // time (it runs several times per row in the smoother); the rounding is of the same order.
     const double h2 = 0.25 * angle2;
-    const double w = 1.0 - h2 / 2.0 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0)));
+    const double w =
+        1.0 - h2 * (1.0 / 2.0) *
+                  (1.0 - h2 * (1.0 / 12.0) * (1.0 - h2 * (1.0 / 30.0) * (1.0 - h2 * (1.0 / 56.0))));
     const double k =
-        0.5 * (1.0 - h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0))));
+        0.5 * (1.0 - h2 * (1.0 / 6.0) *
+                         (1.0 - h2 * (1.0 / 20.0) *
+                                    (1.0 - h2 * (1.0 / 42.0) * (1.0 - h2 * (1.0 / 72.0)))));
     return Eigen::Quaterniond(w, k * rotation_rad.x(), k * rotation_rad.y(), k * rotation_rad.z());
   }
   const double angle = std::sqrt(angle2);
@@ -35,7 +41,7 @@ Eigen::Vector3d log_rotation(const Eigen::Quaterniond& q) {
   if (s2 < kLogSeriesLimit2) {
     // θ = 2·atan(s), s = |v|/w: 2·(v/w)·(1 − s²/3 + s⁴/5 − s⁶/7 + s⁸/9).
     const double k =
-        2.0 / w * (1.0 - s2 * (1.0 / 3.0 - s2 * (1.0 / 5.0 - s2 * (1.0 / 7.0 - s2 / 9.0))));
+        2.0 / w * (1.0 - s2 * (1.0 / 3.0 - s2 * (1.0 / 5.0 - s2 * (1.0 / 7.0 - s2 * (1.0 / 9.0)))));
     return k * v;
   }
   const double sin_half = v.norm();

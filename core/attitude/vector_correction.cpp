@@ -23,7 +23,7 @@ Eigen::Quaterniond partial_smallest_rotation(const Eigen::Vector3d& from, const 
     // The corrections are small angles: atan(t) = t·(1 − t²/3 + t⁴/5 − t⁶/7), to 1e-9 for |t| <
     // 0.1.
     const double t = sine / cosine, t2 = t * t;
-    theta = t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 / 7.0)));
+    theta = t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0))));
   } else {
     theta = std::atan2(sine, cosine);
   }

@@ -33,9 +33,14 @@ double wrap_360(double angle_deg) {
 double wrap_180(double angle_deg) { return wrap_360(angle_deg + 180.0) - 180.0; }
 
 double heading_deg(const Eigen::Quaterniond& device_to_enu) {
-  const Eigen::Vector3d forward = device_to_enu * Eigen::Vector3d::UnitX();
-  if (std::hypot(forward.x(), forward.y()) < 1e-9) return std::numeric_limits<double>::quiet_NaN();
-  return wrap_360(rad_to_deg(std::atan2(forward.x(), forward.y())));
+  // The east and north parts of the device's +x in ENU (the rotation matrix's first column),
+  // without rotating a vector; compared squared, since std::hypot's care for overflow cost a
+  // few percent of the attitude smoother, which takes every row's heading.
+  const Eigen::Quaterniond& q = device_to_enu;
+  const double east = 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z());
+  const double north = 2.0 * (q.x() * q.y() + q.w() * q.z());
+  if (east * east + north * north < 1e-18) return std::numeric_limits<double>::quiet_NaN();
+  return wrap_360(rad_to_deg(std::atan2(east, north)));
 }
 
 Eigen::Quaterniond attitude_from_heading_pitch_roll(double heading, double pitch, double roll) {
