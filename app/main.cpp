@@ -1,5 +1,6 @@
 // divenav: with a sub-command, runs headless (no display needed); without one, opens the window.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -23,6 +24,17 @@ void print_help() {
   }
   std::cout << "\n`divenav help COMMAND` shows a command's options.\n";
 }
+
+#ifdef DIVENAV_HAS_UI
+// A window needs an X or Wayland display, or a Qt platform chosen explicitly (offscreen, vnc...).
+bool has_display() {
+  for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) {
+    const char* value = std::getenv(name);
+    if (value && *value) return true;
+  }
+  return false;
+}
+#endif
 
 int run_command(const std::string& name, const std::vector<std::string>& words) {
   const auto& table = divenav::cli::command_table();
@@ -67,6 +79,13 @@ int main(int argc, char** argv) {
     return run_command(words[0], {words.begin() + 1, words.end()});
   }
 #ifdef DIVENAV_HAS_UI
+  if (!has_display()) {
+    // Qt would abort with a message about platform plugins; say what to do instead.
+    std::cerr << "divenav: no display to open the window on (DISPLAY and WAYLAND_DISPLAY are "
+                 "unset).\nRun it under xvfb-run, set QT_QPA_PLATFORM, or use a headless command "
+                 "(divenav --help), e.g. `divenav process LOG --out DIR`.\n";
+    return 2;
+  }
   return divenav::ui::run_main_window(argc, argv);
 #else
   if (words.empty()) {

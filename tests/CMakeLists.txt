@@ -14,7 +14,8 @@ get_filename_component(DIVENAV_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data
 target_compile_definitions(divenav_tests PRIVATE
   DIVENAV_EXECUTABLE="$<TARGET_FILE:divenav>"
   DIVENAV_SHARED_DATA="${DIVENAV_SHARED_DATA}"
-  DIVENAV_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
+  DIVENAV_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
+  DIVENAV_HAS_WINDOW=$<BOOL:${DIVENAV_BUILD_UI}>)
 gtest_discover_tests(divenav_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The window's widget and rendering tests, only when the window is built.

@@ -1,6 +1,8 @@
 // The command line as a user meets it: round trips through files and the errors bad files give.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdio>
 #include <fstream>
 
 #include "io/file_text.hpp"
@@ -17,16 +19,28 @@ void write(const std::filesystem::path& path, const std::string& text) {
 TEST(Cli, SimulateThenProcessThenCompareThroughFiles) {
   const auto dir = test::scratch_dir("cli_round_trip");
   std::string output;
-  ASSERT_EQ(test::run_divenav("simulate --scenario dive --duration 600 --rate 20 --seed 5 --out " + dir.string(), &output), 0) << output;
+  ASSERT_EQ(test::run_divenav(
+                "simulate --scenario dive --duration 600 --rate 20 --seed 5 --out " + dir.string(),
+                &output),
+            0)
+      << output;
   const std::string log_before = read_file_text(dir / "log.csv");
-  ASSERT_EQ(test::run_divenav("process " + (dir / "log.csv").string() + " --out " + dir.string() + " --quiet", &output), 0) << output;
+  ASSERT_EQ(
+      test::run_divenav(
+          "process " + (dir / "log.csv").string() + " --out " + dir.string() + " --quiet", &output),
+      0)
+      << output;
   EXPECT_EQ(read_file_text(dir / "log.csv"), log_before) << "the input log must never be modified";
   const Track track = read_track_csv(dir / "track.csv");
   EXPECT_GT(track.size(), 8000u);  // a dive of about 450-600 s at 20 Hz
   ASSERT_TRUE(track.origin.has_value());
   const std::string summary = read_file_text(dir / "summary.json");
   EXPECT_NE(summary.find("\"max_depth_m\""), std::string::npos);
-  ASSERT_EQ(test::run_divenav("compare " + (dir / "track.csv").string() + " " + (dir / "truth.csv").string(), &output), 0) << output;
+  ASSERT_EQ(
+      test::run_divenav(
+          "compare " + (dir / "track.csv").string() + " " + (dir / "truth.csv").string(), &output),
+      0)
+      << output;
   EXPECT_NE(output.find("rms_horizontal_m"), std::string::npos);
 }
 
@@ -34,9 +48,33 @@ TEST(Cli, BadLogNamesFileLineAndColumn) {
   const auto dir = test::scratch_dir("cli_bad_log");
   write(dir / "bad.csv", "t,ax,ay,az,gx,gy,gz\n0,0,0,9.8,0,0,0\n0.01,0,0,9.8,0,zero,0\n");
   std::string output;
-  EXPECT_EQ(test::run_divenav("process " + (dir / "bad.csv").string() + " --out " + dir.string(), &output), 1);
-  EXPECT_NE(output.find("bad.csv:3:16: column 'gy': 'zero' is not a number"), std::string::npos) << output;
+  EXPECT_EQ(test::run_divenav("process " + (dir / "bad.csv").string() + " --out " + dir.string(),
+                              &output),
+            1);
+  EXPECT_NE(output.find("bad.csv:3:16: column 'gy': 'zero' is not a number"), std::string::npos)
+      << output;
   EXPECT_FALSE(std::filesystem::exists(dir / "track.csv")) << "nothing is half-written on error";
+}
+
+TEST(Cli, WithoutADisplayTheWindowCommandSaysWhatToDoInsteadOfAborting) {
+  const std::string command =
+      std::string("env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM '") + DIVENAV_EXECUTABLE +
+      "' 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  while (const std::size_t got = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, got);
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal: " << output;
+  if (DIVENAV_HAS_WINDOW) {
+    EXPECT_EQ(WEXITSTATUS(status), 2) << output;
+    EXPECT_NE(output.find("no display"), std::string::npos) << output;
+    EXPECT_NE(output.find("divenav --help"), std::string::npos) << output;
+  } else {
+    EXPECT_EQ(WEXITSTATUS(status), 0) << output;  // a build without the window prints its help
+    EXPECT_NE(output.find("commands:"), std::string::npos) << output;
+  }
 }
 
 TEST(Cli, MissingFileAndUnknownOptionAreReported) {
@@ -52,7 +90,10 @@ TEST(Cli, ProcessesRealXioRecording) {
   DIVENAV_REQUIRE_SHARED(path, "xio/fusion_sensor_data.csv.gz");
   const auto dir = test::scratch_dir("cli_xio");
   std::string output;
-  ASSERT_EQ(test::run_divenav("process " + path.string() + " --platform foot --out " + dir.string(), &output), 0) << output;
+  ASSERT_EQ(test::run_divenav("process " + path.string() + " --platform foot --out " + dir.string(),
+                              &output),
+            0)
+      << output;
   const Track track = read_track_csv(dir / "track.csv");
   EXPECT_GT(track.size(), 10000u);  // 135 s at 100 Hz
 }
