@@ -13,13 +13,30 @@ namespace divenav {
 // meant for a device profile.
 [[nodiscard]] CalibrationSettings navigation_calibration_settings();
 
+// When even those are refused, a last-resort fit: a poorly conditioned ellipsoid (or a sphere
+// that ignores soft iron) still removes most of a phone's hard iron. Its weakness is carried
+// by `compass_heading_sigma_deg`, never hidden.
+[[nodiscard]] CalibrationSettings last_resort_mag_settings();
+
 struct NavigationCalibration {
   SensorLog calibrated;  // the input with `calibration` applied (a copy: the input is untouched)
   DeviceCalibration calibration;
   // The log has a magnetometer but no hard iron could be estimated: its compass may be off by
   // tens of degrees.
   bool mag_uncalibrated = false;
+  bool mag_last_resort = false;  // the magnetometer correction came from the last-resort fit
+  // 1σ heading error the magnetometer correction may leave (0 without a correction): from the
+  // fit's standard errors (see compass_heading_sigma_deg).
+  double compass_heading_sigma_deg = 0.0;
 };
+
+// Heading error left by a fit with these standard errors: a hard-iron error δh across a
+// horizontal field B_h turns the compass by up to δh/B_h, a soft-iron error ε by up to ε. The
+// fit's own standard errors understate its errors 2-4 times where coverage is partial (see
+// MagCalibrationSettings), so they are scaled by kMagSigmaUnderstatement; B_h is taken as half
+// the total field (a dip of 60°) when the dip is not known.
+inline constexpr double kMagSigmaUnderstatement = 3.0;
+[[nodiscard]] double compass_heading_sigma_deg(const MagQuality& quality, bool soft_iron_estimated);
 
 // Gyro bias, accelerometer bias/scale and magnetometer hard/soft iron from the log itself (its
 // rests and surface figure-eight); what the data cannot support stays uncorrected and is named

@@ -53,6 +53,7 @@ struct Context {
   DiveSummary summary;
   bool heading_absolute = false;
   bool mag_uncalibrated = false;  // hard iron unknown: the compass may be off by tens of degrees
+  double compass_heading_sigma_deg = 0.0;  // what the magnetometer correction may leave
   std::shared_ptr<const HeadingComparison> headings;
 
   void stage(double fraction, const std::string& name) const {
@@ -135,6 +136,7 @@ void calibrate(Context& c) {
   c.calibrated = std::move(calibration.calibrated);
   for (const auto& note : calibration.calibration.report.notes) c.summary.warnings.push_back("calibration: " + note);
   c.mag_uncalibrated = calibration.mag_uncalibrated;
+  c.compass_heading_sigma_deg = calibration.compass_heading_sigma_deg;
   if (c.mag_uncalibrated) {
     c.summary.warnings.push_back(
         "magnetometer not calibrated (no usable calibration motion): headings may be biased by "
@@ -245,6 +247,8 @@ void reconstruct_diver(Context& c, const ModeDetection& modes) {
   // tens of µT against a ~20 µT horizontal field bends headings by up to ~45°.
   constexpr double kUncalibratedCompassSigma_deg = 25.0;
   if (c.mag_uncalibrated) input.heading_sigma_deg = std::max(input.heading_sigma_deg, kUncalibratedCompassSigma_deg);
+  // Nor does it know how well the compass was calibrated: the fit's standard errors do.
+  if (c.heading_absolute) input.heading_sigma_deg = std::hypot(input.heading_sigma_deg, c.compass_heading_sigma_deg);
   input.speed_per_stride = horizontal_speed_per_stride(c.rows.t_s, cadence_per_row(c.rows, modes.kicks),
                                                        c.track.depth_m, dr.stride_m, KickSpeedSettings{});
   if (c.georeference) input.fixes = local_fixes(c);

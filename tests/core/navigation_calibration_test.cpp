@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "attitude/attitude_evaluation.hpp"
+#include "math/rotation.hpp"
 #include "sim/simulator.hpp"
 
 namespace divenav {
@@ -67,6 +71,54 @@ TEST(NavigationCalibration, RateSamplingFollowsTheLogTiming) {
   EXPECT_EQ(rate_sampling_for(log), RateSampling::step_end);  // interval means, the usual IMU
   log.metadata["sample_timing"] = "instantaneous";            // the simulator's
   EXPECT_EQ(rate_sampling_for(log), RateSampling::step_mean);
+}
+
+}  // namespace
+}  // namespace divenav
+
+namespace divenav {
+namespace {
+
+TEST(NavigationCalibration, CompassSigmaFollowsTheFitsStandardErrors) {
+  MagQuality quality;
+  quality.field_strength_uT = 50.0;
+  quality.hard_iron_sigma_uT = 1.0;
+  quality.soft_iron_sigma = 0.01;
+  // 3 × 1 µT across a 25 µT horizontal field, and 3 × 1 % of soft iron, in quadrature.
+  EXPECT_NEAR(compass_heading_sigma_deg(quality, true), rad_to_deg(std::hypot(0.12, 0.03)), 1e-9);
+  // A sphere fit leaves the soft iron: 5 % of heading counted for it.
+  EXPECT_NEAR(compass_heading_sigma_deg(quality, false), rad_to_deg(std::hypot(0.12, 0.05)), 1e-9);
+  EXPECT_EQ(compass_heading_sigma_deg(MagQuality{}, true), 0.0);
+}
+
+TEST(NavigationCalibration, FallsBackToALastResortFitAndSaysHowUncertainItIs) {
+  // Seed 1's phone figure-eight is too poorly spread for the navigation fit (dilution): with no
+  // fit at all the phone's 20 µT hard iron would turn the compass by tens of degrees.
+  SimulationSettings settings;
+  settings.scenario.name = "dive";
+  settings.scenario.seed = 1;
+  settings.scenario.duration_s = 420.0;
+  settings.grade = "phone";
+  const Simulation sim = simulate(settings);
+  EXPECT_FALSE(
+      calibrate_device(sim.log, navigation_calibration_settings()).estimated.mag_hard_iron);
+
+  const NavigationCalibration calibration = calibrate_for_navigation(sim.log);
+  ASSERT_TRUE(calibration.mag_last_resort);
+  EXPECT_TRUE(calibration.calibration.estimated.mag_hard_iron);
+  EXPECT_FALSE(calibration.mag_uncalibrated);
+  EXPECT_GT(calibration.compass_heading_sigma_deg, 1.0);
+  bool noted = false;
+  for (const auto& note : calibration.calibration.report.notes)
+    noted |= note.find("last-resort") != std::string::npos;
+  EXPECT_TRUE(noted);
+  const double raw_deg = smoother_heading_rmse_deg(sim.log, sim);
+  const double calibrated_deg = smoother_heading_rmse_deg(calibration.calibrated, sim);
+  std::printf("phone seed 1: heading RMSE raw %.2f°, last-resort %.2f°, claimed compass σ %.2f°\n",
+              raw_deg, calibrated_deg, calibration.compass_heading_sigma_deg);
+  EXPECT_LT(calibrated_deg, raw_deg / 3.0);
+  EXPECT_LT(calibrated_deg,
+            2.0 * calibration.compass_heading_sigma_deg);  // the σ is not an understatement
 }
 
 }  // namespace
