@@ -30,7 +30,7 @@ class VtkViewWidget : public QOpenGLWidget {
   // render into at most kInteractivePixelBudget pixels and scale the picture up to the widget
   // (like ParaView's image reduction); back at full resolution when the interaction ends.
   // A click does not change the resolution, only a drag does, when reduction is on.
-  static constexpr int kInteractivePixelBudget = 256 * 1024;
+  static constexpr int kInteractivePixelBudget = 200 * 1024;
   void set_reduce_resolution_while_dragging(bool reduce);
   void set_interactive(bool interactive);
   // The size VTK renders at, in device pixels (smaller than the widget while interactive).
