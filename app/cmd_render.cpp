@@ -25,7 +25,7 @@ int run_render(const std::vector<std::string>& words) {
   const Arguments args(words,
                        {"out", "size", "views", "colour-by", "exaggeration", "ellipse-every",
                         "grid", "cursor", "platform", "declination", "frames"},
-                       {"benchmark-rotate", "no-lod"});
+                       {"benchmark-rotate", "no-lod", "still"});
   if (args.positional().size() != 1)
     throw std::invalid_argument("give exactly one INPUT (or demo)");
   ui::RenderRequest request;
@@ -70,6 +70,7 @@ int run_render(const std::vector<std::string>& words) {
   if (args.value("declination")) request.declination_deg = args.number_or("declination", 0.0);
   request.benchmark_frames = static_cast<int>(args.integer_or("frames", 120));
   request.level_of_detail = !args.flag("no-lod");
+  request.still_frames = args.flag("still");
   return ui::render_headless(request);
 }
 
@@ -80,7 +81,8 @@ const CommandRegistration kRegistration{
      "track3d,plan,depth,heading,signals,summary]\n"
      "       [--colour-by mode|time|speed|uncertainty] [--exaggeration X] [--ellipse-every S]\n"
      "       [--grid metres|latlon] [--cursor S] [--platform P] [--declination DEG]\n"
-     "       divenav render INPUT --benchmark-rotate [--size 1000x800] [--frames N] [--no-lod]\n"
+     "       divenav render INPUT --benchmark-rotate [--size 1000x800] [--frames N] [--no-lod | "
+     "--still]\n"
      "  INPUT: a log, a track.csv, a session, or `demo`. The 2-D views need no display; track3d\n"
      "  and the benchmark need an X server (xvfb-run -a -s \"-screen 0 1280x1024x24\").",
      run_render}};

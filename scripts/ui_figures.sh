@@ -4,7 +4,8 @@
 # scene in the Qt adapter widget, one frame per `frameSwapped`; ui/render/rotation_benchmark).
 #   1. while rotating (what the view does during a drag: level of detail + reduced pixels),
 #      $RUNS runs, because a shared 2-core VM's frame times vary from run to run;
-#   2. the full-resolution still picture (`--no-lod`: every sample, every pixel), once.
+#   2. the still picture (`--still`: what a cursor move or Play redraws), once;
+#   3. every sample at every pixel (`--no-lod`), once.
 # Needs a Release build with the UI (build/) and an X server: run under
 #   xvfb-run -a -s "-screen 0 1280x1024x24" scripts/ui_figures.sh
 set -euo pipefail
@@ -40,4 +41,5 @@ row() {  # run label, then the benchmark's options
       END { printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", run, label, samples, drawn, px, fps, median, slowest }'
 }
 for run in $(seq 1 "$RUNS"); do row "$run" "rotating" --frames 120; done
-row 1 "still, full resolution (--no-lod)" --frames 30 --no-lod
+row 1 "still picture (--still: a quarter-pixel level of detail, full resolution)" --frames 60 --still
+row 1 "every sample at every pixel (--no-lod)" --frames 30 --no-lod

@@ -104,9 +104,13 @@ int benchmark(const RenderRequest& request) {
   settings.size = QSize(request.width_px, request.height_px);
   settings.frames = request.benchmark_frames;
   settings.level_of_detail = request.level_of_detail;
+  settings.still_frames = request.still_frames;
   const RotationBenchmarkResult r = run_rotation_benchmark(data, settings);
   std::printf("rotation benchmark: %d frames at %dx%d, level of detail %s\n", r.frames,
-              r.size.width(), r.size.height(), request.level_of_detail ? "on" : "off");
+              r.size.width(), r.size.height(),
+              !request.level_of_detail ? "off"
+              : request.still_frames   ? "still picture"
+                                       : "on (dragging)");
   std::printf("  track samples %zu, polyline vertices drawn %zu, rendered at %dx%d\n",
               r.track_points, r.drawn_points, r.render_size.width(), r.render_size.height());
   std::printf("  mean %.1f fps, median frame %.1f ms, slowest %.1f ms\n", r.mean_fps,

@@ -25,6 +25,7 @@ struct RenderRequest {
   bool benchmark_rotate = false;
   int benchmark_frames = 120;
   bool level_of_detail = true;
+  bool still_frames = false;  // time the still picture (no drag): what a cursor move redraws
 };
 
 // Returns the exit code; throws InputError for a bad input and std::invalid_argument for a bad

@@ -4,6 +4,7 @@
 
 #include <QSignalSpy>
 #include <QTest>
+#include <cstdio>
 
 #include "models/colour_scheme.hpp"
 #include "models/dive_document.hpp"
@@ -155,6 +156,43 @@ TEST(Track3dView, DraggingRendersFewerPixelsWithoutChangingHowFarTheCameraTurns)
   EXPECT_EQ(plain_px, full_px);
   EXPECT_GT(plain_deg, 5.0);
   EXPECT_NEAR(reduced_deg, plain_deg, 0.1 * plain_deg);  // no jump when the scale changes
+}
+
+TEST(Track3dView, ALongTracksStillPictureIsSimplifiedToAQuarterPixelAndLooksTheSame) {
+  test::SyntheticDiveSettings long_dive;
+  long_dive.rate_hz = 50.0;  // 75,001 samples: above kSimplifyStillAbovePoints
+  auto data = std::make_shared<DiveData>();
+  data->track = test::make_synthetic_dive(long_dive);
+  ASSERT_GT(data->track.size(), TrackScene::kSimplifyStillAbovePoints);
+  DiveDocument document;
+  TimeCursor cursor;
+  document.set_data(data);
+  cursor.set_range(data->track.t_s.front(), data->track.t_s.back());
+  Track3dView view{&document, &cursor};
+  view.resize(800, 600);
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  QTest::qWait(50);
+  const QImage simplified = view.vtk_widget()->grabFramebuffer();
+  const std::size_t drawn = view.scene().drawn_point_count();
+  EXPECT_LT(drawn, data->track.size() / 4);
+  EXPECT_GT(drawn, 200u);
+
+  view.scene().set_simplify_still_picture(false);
+  view.vtk_widget()->request_render();
+  const QImage every_sample = view.vtk_widget()->grabFramebuffer();
+  EXPECT_EQ(view.scene().drawn_point_count(), data->track.size());
+  ASSERT_EQ(simplified.size(), every_sample.size());
+  long differing = 0;
+  for (int y = 0; y < simplified.height(); ++y) {
+    for (int x = 0; x < simplified.width(); ++x)
+      differing += simplified.pixel(x, y) != every_sample.pixel(x, y);
+  }
+  std::printf("still picture: %zu of %zu samples drawn, %ld pixels differ\n", drawn,
+              data->track.size(), differing);
+  // A quarter-pixel simplification moves a line's rasterised pixels here and there, no more.
+  EXPECT_LT(differing, simplified.width() * simplified.height() / 500)
+      << differing << " pixels differ";
 }
 
 }  // namespace

@@ -42,6 +42,7 @@ RotationBenchmarkResult run_rotation_benchmark(const std::shared_ptr<const DiveD
   TrackScene scene;
   scene.set_track(std::shared_ptr<const Track>(data, &data->track),
                   suggested_depth_exaggeration(data->track));
+  scene.set_simplify_still_picture(settings.level_of_detail);
   VtkViewWidget widget;
   widget.render_window()->AddRenderer(scene.renderer());
   widget.resize(settings.size);
@@ -54,7 +55,7 @@ RotationBenchmarkResult run_rotation_benchmark(const std::shared_ptr<const DiveD
   }
   scene.reset_camera();
   timed_frame_ms(widget);  // sizes the renderer, so the LOD tolerance uses the real viewport
-  if (settings.level_of_detail) {
+  if (settings.level_of_detail && !settings.still_frames) {
     // As the 3-D view does while the user drags: fewer pixels, then a matching level of detail.
     widget.set_interactive(true);
     timed_frame_ms(widget);

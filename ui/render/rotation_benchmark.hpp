@@ -12,9 +12,10 @@ namespace divenav::ui {
 
 struct RotationBenchmarkSettings {
   QSize size{1000, 800};
-  int frames = 120;        // measured frames (after warm-up)
-  int warmup_frames = 10;  // shader compilation, first upload
-  bool level_of_detail = true;
+  int frames = 120;             // measured frames (after warm-up)
+  int warmup_frames = 10;       // shader compilation, first upload
+  bool level_of_detail = true;  // false: every sample at every pixel
+  bool still_frames = false;    // the still picture's level of detail, full resolution
 };
 
 struct RotationBenchmarkResult {

@@ -3,8 +3,10 @@
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
 #include <vtkBillboardTextActor3D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkConeSource.h>
 #include <vtkCubeAxesActor.h>
 #include <vtkCubeSource.h>
@@ -182,6 +184,9 @@ struct TrackScene::Impl {
   vtkNew<vtkPolyDataMapper> lod_mapper;
   vtkNew<vtkActor> lod_actor;
   std::size_t lod_count = 0;
+  bool simplify_still = true;
+  double lod_tolerance_m = 0.0;  // the tolerance lod_actor was built for (0: none yet)
+  vtkNew<vtkCallbackCommand> before_render;
   vtkNew<vtkLookupTable> lut;
   vtkNew<vtkScalarBarActor> legend;
 
@@ -211,6 +216,9 @@ struct TrackScene::Impl {
   void rebuild_geometry();
   void rebuild_colours();
   void rebuild_lod(double tolerance_m);
+  [[nodiscard]] bool still_simplified() const;
+  void update_line_visibility();
+  void refresh_still_lod();
   void update_cursor();
   void update_caption();
   void update_axes(const std::array<double, 6>& bounds);
@@ -221,6 +229,12 @@ struct TrackScene::Impl {
 
 TrackScene::Impl::Impl() {
   build_static_props();
+  // The still level of detail follows the zoom and viewport of each render.
+  before_render->SetClientData(this);
+  before_render->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<Impl*>(client)->refresh_still_lod();
+  });
+  renderer->AddObserver(vtkCommand::StartEvent, before_render);
 }
 
 void TrackScene::Impl::build_static_props() {
@@ -448,7 +462,8 @@ void TrackScene::Impl::rebuild_geometry() {
            surface_actor, shadow_actor, axes, ruler_actor, legend, caption}) {
     prop->SetVisibility(has_track);
   }
-  lod_actor->VisibilityOff();
+  lod_tolerance_m = 0.0;
+  update_line_visibility();
   if (!has_track) {
     lod = PolylineLod();
     for (const auto& label : ruler_labels) renderer->RemoveActor(label);
@@ -468,6 +483,7 @@ void TrackScene::Impl::rebuild_geometry() {
   }
   full_mapper->SetInputData(make_polyline(scene_points, nullptr));
   lod = PolylineLod(scene_points, mode_changes);
+  update_line_visibility();
 
   const std::array<double, 6> bounds = scene_bounds();
   const double span = std::max(bounds[1] - bounds[0], bounds[3] - bounds[2]);
@@ -581,6 +597,27 @@ void TrackScene::Impl::rebuild_lod(double tolerance_m) {
   line->GetPointData()->SetScalars(make_scalars(scalars, &kept));
   lod_mapper->SetInputData(line);
   lod_count = kept.size();
+  lod_tolerance_m = tolerance_m;
+}
+
+bool TrackScene::Impl::still_simplified() const {
+  return simplify_still && scene_points.size() > kSimplifyStillAbovePoints;
+}
+
+void TrackScene::Impl::update_line_visibility() {
+  const bool has_track = !scene_points.empty() || (track && track->size() > 0);
+  const bool simplified = interactive || still_simplified();
+  lod_actor->SetVisibility(has_track && simplified);
+  full_actor->SetVisibility(has_track && !simplified);
+}
+
+void TrackScene::Impl::refresh_still_lod() {
+  if (interactive || !still_simplified()) return;
+  const double wanted_m = kStillTolerance_px * world_per_pixel();
+  // Finer when zoomed in; coarser only when it saves much (a zoom out by 1.5x).
+  if (lod_tolerance_m > 0.0 && wanted_m >= lod_tolerance_m && wanted_m < 1.5 * lod_tolerance_m)
+    return;
+  rebuild_lod(wanted_m);
 }
 
 void TrackScene::Impl::update_cursor() {
@@ -640,7 +677,9 @@ void TrackScene::set_colouring(TrackColouring colouring) {
   if (colouring == impl_->colouring) return;
   impl_->colouring = colouring;
   impl_->rebuild_colours();
-  if (impl_->interactive) impl_->rebuild_lod(impl_->world_per_pixel());
+  if (impl_->lod_tolerance_m > 0.0 && (impl_->interactive || impl_->still_simplified())) {
+    impl_->rebuild_lod(impl_->lod_tolerance_m);
+  }
 }
 
 void TrackScene::set_depth_exaggeration(double factor) {
@@ -665,9 +704,18 @@ double TrackScene::depth_exaggeration() const {
 
 void TrackScene::set_interactive(bool interactive, double tolerance_px) {
   impl_->interactive = interactive && !impl_->scene_points.empty();
-  if (impl_->interactive) impl_->rebuild_lod(tolerance_px * impl_->world_per_pixel());
-  impl_->lod_actor->SetVisibility(impl_->interactive);
-  impl_->full_actor->SetVisibility(!impl_->interactive && !impl_->scene_points.empty());
+  if (impl_->interactive) {
+    impl_->rebuild_lod(tolerance_px * impl_->world_per_pixel());
+  } else {
+    impl_->lod_tolerance_m = 0.0;  // the next render builds the still picture's
+  }
+  impl_->update_line_visibility();
+}
+
+void TrackScene::set_simplify_still_picture(bool simplify) {
+  impl_->simplify_still = simplify;
+  impl_->lod_tolerance_m = 0.0;
+  impl_->update_line_visibility();
 }
 
 bool TrackScene::interactive() const {
@@ -675,7 +723,8 @@ bool TrackScene::interactive() const {
 }
 
 std::size_t TrackScene::drawn_point_count() const {
-  return impl_->interactive ? impl_->lod_count : impl_->scene_points.size();
+  return impl_->interactive || impl_->still_simplified() ? impl_->lod_count
+                                                         : impl_->scene_points.size();
 }
 
 void TrackScene::reset_camera() {

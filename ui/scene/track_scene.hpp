@@ -56,7 +56,13 @@ class TrackScene {
   // `tolerance_px` pixels away from what is drawn, at the current zoom and viewport height.
   void set_interactive(bool interactive, double tolerance_px = 1.0);
   [[nodiscard]] bool interactive() const;
-  // Vertices of the track polyline that is drawn now.
+  // A long track's still picture is simplified too, to a quarter of a pixel at the zoom and
+  // viewport of each render (the same picture; a 2-hour track at every sample costs 220 ms a
+  // frame on software GL, and every cursor move redraws it). Off: every sample is drawn.
+  static constexpr std::size_t kSimplifyStillAbovePoints = 20000;
+  static constexpr double kStillTolerance_px = 0.25;
+  void set_simplify_still_picture(bool simplify);
+  // Vertices of the track polyline that is drawn now (after the next render for a still one).
   [[nodiscard]] std::size_t drawn_point_count() const;
 
   // Looks at the whole track from the south-west, above the surface.
