@@ -1,8 +1,6 @@
 // The command line as a user meets it: round trips through files and the errors bad files give.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <fstream>
 
 #include "io/file_text.hpp"
@@ -57,22 +55,16 @@ TEST(Cli, BadLogNamesFileLineAndColumn) {
 }
 
 TEST(Cli, WithoutADisplayTheWindowCommandSaysWhatToDoInsteadOfAborting) {
-  const std::string command =
-      std::string("env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM '") + DIVENAV_EXECUTABLE +
-      "' 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
   std::string output;
-  char buffer[4096];
-  while (const std::size_t got = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, got);
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal: " << output;
+  const int code =
+      test::run_divenav("", &output, "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM");
+  ASSERT_NE(code, -1) << "killed by a signal: " << output;
   if (DIVENAV_HAS_WINDOW) {
-    EXPECT_EQ(WEXITSTATUS(status), 2) << output;
+    EXPECT_EQ(code, 2) << output;
     EXPECT_NE(output.find("no display"), std::string::npos) << output;
     EXPECT_NE(output.find("divenav --help"), std::string::npos) << output;
   } else {
-    EXPECT_EQ(WEXITSTATUS(status), 0) << output;  // a build without the window prints its help
+    EXPECT_EQ(code, 0) << output;  // a build without the window prints its help
     EXPECT_NE(output.find("commands:"), std::string::npos) << output;
   }
 }

@@ -1,8 +1,8 @@
 #include "support/test_paths.hpp"
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 namespace divenav::test {
 
@@ -18,8 +18,8 @@ std::filesystem::path shared_data(const std::string& relative) {
   return std::filesystem::exists(path) ? path : std::filesystem::path();
 }
 
-int run_divenav(const std::string& arguments, std::string* output) {
-  const std::string command = std::string("'") + DIVENAV_EXECUTABLE + "' " + arguments + " 2>&1";
+int run_divenav(const std::string& arguments, std::string* output, const std::string& environment) {
+  const std::string command = environment + " '" + DIVENAV_EXECUTABLE + "' " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return -1;
   std::array<char, 4096> buffer{};

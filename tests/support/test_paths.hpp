@@ -11,15 +11,18 @@ namespace divenav::test {
 // ../shared/data/<relative>, or an empty path when ../shared is absent (a user's clone).
 [[nodiscard]] std::filesystem::path shared_data(const std::string& relative);
 
-// Runs `divenav ARGS`, returns its exit code; stdout+stderr go to `output` when given.
-int run_divenav(const std::string& arguments, std::string* output = nullptr);
+// Runs `divenav ARGS`, returns its exit code (-1 when killed by a signal); stdout+stderr go to
+// `output` when given. `environment`: a shell prefix such as "env -u DISPLAY".
+int run_divenav(const std::string& arguments, std::string* output = nullptr,
+                const std::string& environment = "");
 
 }  // namespace divenav::test
 
 // Skips the current test with a clear message when a shared recording is absent.
-#define DIVENAV_REQUIRE_SHARED(path_variable, relative)                                        \
-  const auto path_variable = ::divenav::test::shared_data(relative);                           \
-  if (path_variable.empty()) {                                                                 \
-    GTEST_SKIP() << "../shared/data/" relative " not present (a plain clone has no shared "    \
-                    "data): real-recording check skipped";                                     \
+#define DIVENAV_REQUIRE_SHARED(path_variable, relative)              \
+  const auto path_variable = ::divenav::test::shared_data(relative); \
+  if (path_variable.empty()) {                                       \
+    GTEST_SKIP() << "../shared/data/" relative                       \
+                    " not present (a plain clone has no shared "     \
+                    "data): real-recording check skipped";           \
   }

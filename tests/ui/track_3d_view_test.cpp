@@ -33,8 +33,8 @@ struct Fixture {
   DiveDocument document;
   TimeCursor cursor;
   Track3dView view{&document, &cursor};
-  Fixture() {
-    document.set_data(synthetic_data());
+  explicit Fixture(std::shared_ptr<const DiveData> data = synthetic_data()) {
+    document.set_data(std::move(data));
     cursor.set_range(document.track().t_s.front(), document.track().t_s.back());
     view.resize(800, 600);
     view.show();
@@ -164,24 +164,16 @@ TEST(Track3dView, ALongTracksStillPictureIsSimplifiedToAQuarterPixelAndLooksTheS
   auto data = std::make_shared<DiveData>();
   data->track = test::make_synthetic_dive(long_dive);
   ASSERT_GT(data->track.size(), TrackScene::kSimplifyStillAbovePoints);
-  DiveDocument document;
-  TimeCursor cursor;
-  document.set_data(data);
-  cursor.set_range(data->track.t_s.front(), data->track.t_s.back());
-  Track3dView view{&document, &cursor};
-  view.resize(800, 600);
-  view.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
-  QTest::qWait(50);
-  const QImage simplified = view.vtk_widget()->grabFramebuffer();
-  const std::size_t drawn = view.scene().drawn_point_count();
+  Fixture f(data);
+  const QImage simplified = f.frame();
+  const std::size_t drawn = f.view.scene().drawn_point_count();
   EXPECT_LT(drawn, data->track.size() / 4);
   EXPECT_GT(drawn, 200u);
 
-  view.scene().set_simplify_still_picture(false);
-  view.vtk_widget()->request_render();
-  const QImage every_sample = view.vtk_widget()->grabFramebuffer();
-  EXPECT_EQ(view.scene().drawn_point_count(), data->track.size());
+  f.view.scene().set_simplify_still_picture(false);
+  f.view.vtk_widget()->request_render();
+  const QImage every_sample = f.frame();
+  EXPECT_EQ(f.view.scene().drawn_point_count(), data->track.size());
   ASSERT_EQ(simplified.size(), every_sample.size());
   long differing = 0;
   for (int y = 0; y < simplified.height(); ++y) {

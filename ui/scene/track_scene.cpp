@@ -458,13 +458,13 @@ void TrackScene::Impl::rebuild_geometry() {
   const bool has_track = track && track->size() > 0;
   empty_note->SetVisibility(!has_track);
   for (vtkProp* prop : std::initializer_list<vtkProp*>{
-           full_actor, glyph_actor, stalk_actor, entry_actor, exit_actor, entry_label, exit_label,
+           glyph_actor, stalk_actor, entry_actor, exit_actor, entry_label, exit_label,
            surface_actor, shadow_actor, axes, ruler_actor, legend, caption}) {
     prop->SetVisibility(has_track);
   }
   lod_tolerance_m = 0.0;
-  update_line_visibility();
   if (!has_track) {
+    update_line_visibility();
     lod = PolylineLod();
     for (const auto& label : ruler_labels) renderer->RemoveActor(label);
     ruler_labels.clear();
@@ -605,7 +605,7 @@ bool TrackScene::Impl::still_simplified() const {
 }
 
 void TrackScene::Impl::update_line_visibility() {
-  const bool has_track = !scene_points.empty() || (track && track->size() > 0);
+  const bool has_track = !scene_points.empty();
   const bool simplified = interactive || still_simplified();
   lod_actor->SetVisibility(has_track && simplified);
   full_actor->SetVisibility(has_track && !simplified);
