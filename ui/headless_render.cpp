@@ -10,6 +10,7 @@
 #include "app_setup.hpp"
 #include "models/dive_loader.hpp"
 #include "models/text_format.hpp"
+#include "models/view_preparation.hpp"
 #include "render/rotation_benchmark.hpp"
 #include "render/view_pictures.hpp"
 
@@ -68,6 +69,7 @@ int render_pictures(const RenderRequest& request) {
                  "xvfb-run for it\n";
   }
   const auto data = load(request);
+  const auto prepared = prepare_views(*data);
   const Track& track = data->track;
   ViewState state;
   state.colouring = request.colouring;
@@ -81,8 +83,8 @@ int render_pictures(const RenderRequest& request) {
   const QSize size(request.width_px, request.height_px);
   for (const ViewId view : views) {
     const QImage image = view == ViewId::track3d
-                             ? render_3d_view(data, state, cursor_s, size)
-                             : render_2d_view(view, data, state, cursor_s, size);
+                             ? render_3d_view(data, state, cursor_s, size, prepared)
+                             : render_2d_view(view, data, state, cursor_s, size, prepared);
     const std::filesystem::path path = request.out_dir / (view_name(view) + ".png");
     if (image.isNull() || !image.save(QString::fromStdString(path.string()), "PNG")) {
       throw std::runtime_error("could not write " + path.string());

@@ -8,7 +8,6 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
@@ -18,17 +17,19 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include "dialogs/import_dialog.hpp"
 #include "export/track_export.hpp"
 #include "io/input_error.hpp"
+#include "models/demo_cache.hpp"
 #include "models/dive_document.hpp"
 #include "models/dive_loader.hpp"
 #include "models/session_file.hpp"
 #include "models/time_cursor.hpp"
 #include "render/view_pictures.hpp"
+#include "views/curve_chart_view.hpp"
 #include "views/depth_profile_view.hpp"
 #include "views/heading_comparison_view.hpp"
 #include "views/plan_view.hpp"
@@ -37,14 +38,14 @@
 #include "views/timeline_bar.hpp"
 #include "views/track_3d_view.hpp"
 #include "vtk/vtk_view_widget.hpp"
+#include "window/load_job.hpp"
+#include "window/recent_files.hpp"
+#include "window/session_keeper.hpp"
 
 namespace divenav::ui {
 
 namespace {
 
-constexpr int kMaxRecentFiles = 8;
-const char* const kRecentKey = "recent_files";
-const char* const kDirectoryKey = "last_directory";
 const QString kOpenFilter = QObject::tr(
     "Dive files (*.csv *.csv.gz *.gz *.divenav *.json);;Sensor logs (*.csv *.csv.gz);;"
     "DiveNav sessions (*.divenav *.json);;All files (*)");
@@ -54,17 +55,22 @@ std::filesystem::path to_path(const QString& path) {
 }
 
 QString last_directory() {
-  return QSettings().value(kDirectoryKey, QDir::homePath()).toString();
+  return RecentFiles::last_directory();
 }
 
 void remember_directory(const QString& file) {
-  QSettings().setValue(kDirectoryKey, QFileInfo(file).absolutePath());
+  RecentFiles::remember_directory(file);
 }
 
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), document_(new DiveDocument(this)), cursor_(new TimeCursor(this)) {
+MainWindow::MainWindow(QWidget* parent, Layout layout)
+    : QMainWindow(parent),
+      document_(new DiveDocument(this)),
+      cursor_(new TimeCursor(this)),
+      job_(new LoadJob(this)),
+      session_(new SessionKeeper(this)),
+      layout_(layout) {
   setObjectName("main_window");
   setAcceptDrops(true);
   resize(1400, 900);
@@ -92,22 +98,22 @@ MainWindow::MainWindow(QWidget* parent)
     w->hide();
   connect(cancel_button_, &QPushButton::clicked, this, &MainWindow::cancel_loading);
 
-  watcher_ = new QFutureWatcher<LoadOutcome>(this);
-  connect(watcher_, &QFutureWatcher<LoadOutcome>::finished, this, &MainWindow::on_job_finished);
+  connect(job_, &LoadJob::progressed, this, &MainWindow::show_progress);
+  connect(job_, &LoadJob::finished, this, &MainWindow::on_job_finished);
+  connect(session_, &SessionKeeper::state_changed, this, &MainWindow::update_title);
   connect(track_3d_, &Track3dView::settings_changed, this, &MainWindow::mark_modified);
   connect(plan_, &PlanView::settings_changed, this, &MainWindow::mark_modified);
   build_menus();
   update_title();
-  QSettings settings;
-  restoreGeometry(settings.value("geometry").toByteArray());
-  restoreState(settings.value("window_state").toByteArray());
+  if (layout == Layout::restored) {
+    QSettings settings;
+    restoreGeometry(settings.value("geometry").toByteArray());
+    docks_sized_ = restoreState(settings.value("window_state").toByteArray());
+  }
   statusBar()->showMessage(tr("Open a log, a track or a session (File menu, or drop it here)."));
 }
 
-MainWindow::~MainWindow() {
-  if (cancel_flag_) cancel_flag_->store(true);
-  watcher_->waitForFinished();
-}
+MainWindow::~MainWindow() = default;
 
 void MainWindow::build_docks() {
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
@@ -135,9 +141,27 @@ void MainWindow::build_docks() {
   tabifyDockWidget(depth, heading);
   tabifyDockWidget(heading, signal);
   depth->raise();
-  resizeDocks({plan}, {480}, Qt::Horizontal);
-  resizeDocks({depth}, {300}, Qt::Vertical);
-  resizeDocks({plan, summary}, {520, 260}, Qt::Vertical);
+}
+
+void MainWindow::size_docks() {
+  // In proportion to the window (applied once it has its size): the 3-D view keeps the largest
+  // share, the charts below get a third of the height, plan and summary share the right column.
+  auto* plan = findChild<QDockWidget*>("plan_dock");
+  auto* summary = findChild<QDockWidget*>("summary_dock");
+  auto* depth = findChild<QDockWidget*>("depth_dock");
+  resizeDocks({plan}, {static_cast<int>(0.36 * width())}, Qt::Horizontal);
+  resizeDocks({depth}, {static_cast<int>(0.32 * height())}, Qt::Vertical);
+  const int column = static_cast<int>(0.62 * height());
+  resizeDocks({plan, summary}, {column * 3 / 5, column * 2 / 5}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (!docks_sized_) {
+    docks_sized_ = true;
+    // Once the shown window has laid its docks out (resizeDocks before that is not kept).
+    QTimer::singleShot(0, this, &MainWindow::size_docks);
+  }
 }
 
 void MainWindow::build_menus() {
@@ -151,8 +175,9 @@ void MainWindow::build_menus() {
   add(file, tr("&Open…"), QKeySequence::Open, &MainWindow::choose_and_open);
   add(file, tr("&Import log…"), QKeySequence(Qt::CTRL | Qt::Key_I), &MainWindow::choose_and_import);
   add(file, tr("Open &demo dive"), QKeySequence(Qt::CTRL | Qt::Key_D), &MainWindow::open_demo);
-  recent_menu_ = file->addMenu(tr("Open &recent"));
-  update_recent_menu();
+  recent_ = new RecentFiles(file->addMenu(tr("Open &recent")), this);
+  connect(recent_, &RecentFiles::open_requested, this,
+          [this](const QString& path) { open_path(path); });
   file->addSeparator();
   add(file, tr("&Save session"), QKeySequence::Save, &MainWindow::save_session);
   add(file, tr("Save session &as…"), QKeySequence::SaveAs, &MainWindow::save_session_as);
@@ -212,60 +237,33 @@ void MainWindow::show_shortcuts() {
 
 void MainWindow::open_path(const QString& path, const ProcessSettings& settings) {
   const std::filesystem::path file = to_path(path);
-  start_job(tr("Opening %1").arg(QFileInfo(path).fileName()), path,
-            [file, settings](const std::atomic<bool>& cancel,
-                             const std::function<void(double, std::string)>& progress) {
-              return load_input(file, settings, progress, &cancel);
-            });
+  show_loading(tr("Opening %1").arg(QFileInfo(path).fileName()));
+  job_->start(path,
+              [file, settings](const std::atomic<bool>& cancel, const LoadJob::Progress& progress) {
+                return load_input(file, settings, progress, &cancel);
+              });
 }
 
 void MainWindow::open_demo() {
-  start_job(tr("Preparing the demo dive"), QString(),
-            [](const std::atomic<bool>& cancel,
-               const std::function<void(double, std::string)>& progress) {
-              return make_demo_dive({}, progress, &cancel);
-            });
+  show_loading(tr("Preparing the demo dive"));
+  job_->start(QString(), [](const std::atomic<bool>& cancel, const LoadJob::Progress& progress) {
+    return cached_demo_dive({}, progress, &cancel);
+  });
 }
 
 bool MainWindow::busy() const {
-  return watcher_->isRunning();
+  return job_->busy();
 }
 
 void MainWindow::cancel_loading() {
-  if (cancel_flag_) cancel_flag_->store(true);
+  job_->cancel();
 }
 
-void MainWindow::start_job(const QString& what, const QString& path, LoadFunction load) {
-  if (busy()) cancel_loading();  // its outcome is dropped: only the newest job counts
-  const unsigned id = ++job_id_;
-  cancel_flag_ = std::make_shared<std::atomic<bool>>(false);
-  job_path_ = path;
-  QPointer<MainWindow> self(this);
-  auto progress = [self, id](double fraction, std::string stage) {
-    QMetaObject::invokeMethod(
-        qApp,
-        [self, id, fraction, stage] {
-          if (self && self->job_id_ == id)
-            self->show_progress(fraction, QString::fromStdString(stage));
-        },
-        Qt::QueuedConnection);
-  };
-  const auto flag = cancel_flag_;
+void MainWindow::show_loading(const QString& what) {
   progress_label_->setText(what);
   progress_->setValue(0);
   for (QWidget* w : std::initializer_list<QWidget*>{progress_label_, progress_, cancel_button_})
     w->show();
-  watcher_->setFuture(QtConcurrent::run([load = std::move(load), flag, progress]() -> LoadOutcome {
-    LoadOutcome outcome;
-    try {
-      outcome.data = std::make_shared<DiveData>(load(*flag, progress));
-    } catch (const ProcessCancelled&) {
-      outcome.cancelled = true;
-    } catch (const std::exception& error) {
-      outcome.error = QString::fromStdString(error.what());
-    }
-    return outcome;
-  }));
 }
 
 void MainWindow::show_progress(double fraction, const QString& stage) {
@@ -273,11 +271,11 @@ void MainWindow::show_progress(double fraction, const QString& stage) {
   progress_->setFormat(stage + "  %p%");
 }
 
-void MainWindow::on_job_finished() {
+void MainWindow::on_job_finished(const LoadOutcome& outcome) {
   for (QWidget* w : std::initializer_list<QWidget*>{progress_label_, progress_, cancel_button_})
     w->hide();
-  const LoadOutcome outcome = watcher_->result();
-  const QString name = job_path_.isEmpty() ? tr("the demo dive") : QFileInfo(job_path_).fileName();
+  const QString& path = job_->path();
+  const QString name = path.isEmpty() ? tr("the demo dive") : QFileInfo(path).fileName();
   if (outcome.cancelled) {
     statusBar()->showMessage(
         tr("Loading %1 cancelled; the dive shown before is still open.").arg(name), 8000);
@@ -289,23 +287,21 @@ void MainWindow::on_job_finished() {
     emit load_finished(false);
     return;
   }
-  if (!job_path_.isEmpty()) {
-    remember_recent(job_path_);
-    if (outcome.data->kind == InputKind::session) session_path_ = job_path_;
-  }
-  apply_loaded(outcome.data);
+  if (!path.isEmpty() && layout_ == Layout::restored) recent_->remember(path);
+  const bool is_session = outcome.data->kind == InputKind::session;
+  apply_loaded(outcome.data, outcome.views);
+  // Applying a session's saved view is not a change to it.
+  session_->opened(is_session ? path : QString());
   emit load_finished(true);
 }
 
-void MainWindow::apply_loaded(std::shared_ptr<DiveData> data) {
+void MainWindow::apply_loaded(std::shared_ptr<DiveData> data,
+                              std::shared_ptr<const PreparedViews> views) {
   const Track& track = data->track;
   const std::optional<ViewState> saved = data->saved_view;
-  if (data->kind != InputKind::session) session_path_.clear();
   cursor_->set_range(track.size() ? track.t_s.front() : 0.0, track.size() ? track.t_s.back() : 0.0);
-  document_->set_data(std::move(data));
+  document_->set_data(std::move(data), std::move(views));
   if (saved) apply_view_state(*saved);
-  modified_ = false;
-  update_title();
   statusBar()->showMessage(
       tr("%1 samples, %2 min")
           .arg(track.size())
@@ -325,6 +321,18 @@ void MainWindow::show_error(const QString& title, const QString& message) {
   error_dialog_ = box;
   box->open();
   statusBar()->showMessage(title, 8000);
+}
+
+std::vector<QWidget*> MainWindow::view_widgets() const {
+  // The summary draws in the widget its scroll area shows.
+  std::vector<QWidget*> out{track_3d_->vtk_widget(), plan_->canvas(),
+                            summary_->findChild<QWidget*>("summary_content")};
+  for (QAbstractScrollArea* chart : std::initializer_list<QAbstractScrollArea*>{
+           depth_, heading_->heading_chart(), heading_->residual_chart(), signals_->axes_chart(),
+           signals_->filtered_chart(), signals_->magnitude_chart()}) {
+    out.push_back(chart->viewport());  // a chart paints in its viewport
+  }
+  return out;
 }
 
 QMessageBox* MainWindow::error_dialog() const {
@@ -351,11 +359,8 @@ void MainWindow::apply_view_state(const ViewState& state) {
 }
 
 void MainWindow::save_session_to(const QString& path) {
-  write_session(to_path(path), *document_->data(), view_state());
-  session_path_ = path;
-  modified_ = false;
-  remember_recent(path);
-  update_title();
+  session_->save_to(path, *document_->data(), view_state());
+  recent_->remember(path);
   statusBar()->showMessage(tr("Session saved to %1").arg(path), 8000);
 }
 
@@ -374,9 +379,10 @@ void MainWindow::export_pictures_to(const QString& directory) {
   const ViewState state = view_state();
   const QSize size(1280, 800);
   for (const ViewId view : all_views()) {
-    const QImage image = view == ViewId::track3d
-                             ? track_3d_->vtk_widget()->grabFramebuffer()
-                             : render_2d_view(view, data, state, cursor_->time_s(), size);
+    const QImage image =
+        view == ViewId::track3d
+            ? track_3d_->vtk_widget()->grabFramebuffer()
+            : render_2d_view(view, data, state, cursor_->time_s(), size, document_->views());
     const QString path = QDir(directory).filePath(QString::fromStdString(view_name(view)) + ".png");
     if (!image.save(path, "PNG")) throw std::runtime_error("could not write " + path.toStdString());
   }
@@ -403,12 +409,12 @@ void MainWindow::choose_and_import() {
 }
 
 void MainWindow::save_session() {
-  if (session_path_.isEmpty()) {
+  if (session_->path().isEmpty()) {
     save_session_as();
     return;
   }
   try {
-    save_session_to(session_path_);
+    save_session_to(session_->path());
   } catch (const std::exception& error) {
     show_error(tr("Could not save the session"), QString::fromStdString(error.what()));
   }
@@ -456,37 +462,8 @@ void MainWindow::choose_and_export_pictures() {
   }
 }
 
-void MainWindow::update_recent_menu() {
-  recent_menu_->clear();
-  const QStringList recent = QSettings().value(kRecentKey).toStringList();
-  for (int i = 0; i < recent.size(); ++i) {
-    QAction* action = recent_menu_->addAction(QString("&%1  %2").arg(i + 1).arg(recent[i]));
-    const QString path = recent[i];
-    connect(action, &QAction::triggered, this, [this, path] { open_path(path); });
-  }
-  if (recent.isEmpty()) recent_menu_->addAction(tr("(none yet)"))->setEnabled(false);
-  recent_menu_->addSeparator();
-  connect(recent_menu_->addAction(tr("Clear list")), &QAction::triggered, this, [this] {
-    QSettings().remove(kRecentKey);
-    update_recent_menu();
-  });
-}
-
-void MainWindow::remember_recent(const QString& path) {
-  QSettings settings;
-  QStringList recent = settings.value(kRecentKey).toStringList();
-  const QString absolute = QFileInfo(path).absoluteFilePath();
-  recent.removeAll(absolute);
-  recent.prepend(absolute);
-  while (recent.size() > kMaxRecentFiles) recent.removeLast();
-  settings.setValue(kRecentKey, recent);
-  update_recent_menu();
-}
-
 void MainWindow::mark_modified() {
-  if (document_->empty()) return;
-  modified_ = true;
-  update_title();
+  if (!document_->empty()) session_->mark_modified();
 }
 
 void MainWindow::update_title() {
@@ -494,20 +471,13 @@ void MainWindow::update_title() {
   setWindowTitle(data.title.empty()
                      ? tr("DiveNav")
                      : tr("%1[*] — DiveNav").arg(QString::fromStdString(data.title)));
-  setWindowModified(modified_);
+  setWindowModified(session_->modified());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (modified_ && !session_path_.isEmpty()) {
-    const auto answer = QMessageBox::question(
-        this, tr("Save the session?"),
-        tr("The view settings of %1 changed since it was saved.").arg(session_path_),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Cancel) {
-      event->ignore();
-      return;
-    }
-    if (answer == QMessageBox::Save) save_session();
+  if (!session_->confirm_close(this, [this] { save_session(); })) {
+    event->ignore();
+    return;
   }
   QSettings settings;
   settings.setValue("geometry", saveGeometry());

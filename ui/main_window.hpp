@@ -6,20 +6,17 @@
 #include <QMainWindow>
 #include <QPointer>
 #include <QString>
-#include <atomic>
-#include <functional>
 #include <memory>
+#include <vector>
 
 #include "models/dive_data.hpp"
+#include "models/prepared_views.hpp"
 #include "models/view_state.hpp"
 
 class QLabel;
-class QMenu;
 class QMessageBox;
 class QProgressBar;
 class QPushButton;
-template <typename T>
-class QFutureWatcher;
 
 namespace divenav::ui {
 
@@ -32,18 +29,19 @@ class HeadingComparisonView;
 class SignalsView;
 class SummaryPanel;
 class TimelineBar;
-
-// What a load job hands back to the GUI thread.
-struct LoadOutcome {
-  std::shared_ptr<DiveData> data;
-  QString error;  // empty on success
-  bool cancelled = false;
-};
+class LoadJob;
+class RecentFiles;
+class SessionKeeper;
+struct LoadOutcome;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  explicit MainWindow(QWidget* parent = nullptr);
+  // `restored`: the size and dock layout the user left last time (QSettings), and files opened
+  // go to the recent list; `fresh`: the default layout, and the user's settings are neither read
+  // nor written (screenshots look the same on every machine and leave no trace).
+  enum class Layout { restored, fresh };
+  explicit MainWindow(QWidget* parent = nullptr, Layout layout = Layout::restored);
   ~MainWindow() override;
 
   // Starts loading in the background (a log is processed with `settings`).
@@ -68,6 +66,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] SignalsView* signals_view() const { return signals_; }
   [[nodiscard]] SummaryPanel* summary_panel() const { return summary_; }
   [[nodiscard]] TimelineBar* timeline() const { return timeline_; }
+  // Every widget that draws a view (the charts' viewports, the 3-D GL widget), e.g. to wait
+  // until all have drawn.
+  [[nodiscard]] std::vector<QWidget*> view_widgets() const;
   // The last error dialog shown (null once closed), for tests.
   [[nodiscard]] QMessageBox* error_dialog() const;
 
@@ -76,22 +77,20 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
  private:
-  using LoadFunction = std::function<DiveData(
-      const std::atomic<bool>& cancel, const std::function<void(double, std::string)>& progress)>;
-  void start_job(const QString& what, const QString& path, LoadFunction load);
-  void on_job_finished();
+  void show_loading(const QString& what);
+  void on_job_finished(const LoadOutcome& outcome);
   void show_progress(double fraction, const QString& stage);
-  void apply_loaded(std::shared_ptr<DiveData> data);
+  void apply_loaded(std::shared_ptr<DiveData> data, std::shared_ptr<const PreparedViews> views);
   void show_error(const QString& title, const QString& message);
   void apply_view_state(const ViewState& state);
   void build_menus();
   void build_docks();
-  void update_recent_menu();
-  void remember_recent(const QString& path);
+  void size_docks();
   void update_title();
   void choose_and_open();
   void choose_and_import();
@@ -111,16 +110,14 @@ class MainWindow : public QMainWindow {
   SignalsView* signals_ = nullptr;
   SummaryPanel* summary_ = nullptr;
   TimelineBar* timeline_ = nullptr;
-  QMenu* recent_menu_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* progress_label_ = nullptr;
   QPushButton* cancel_button_ = nullptr;
-  QFutureWatcher<LoadOutcome>* watcher_ = nullptr;
-  std::shared_ptr<std::atomic<bool>> cancel_flag_;
-  unsigned job_id_ = 0;
-  QString job_path_;
-  QString session_path_;  // where "Save" writes, once saved or opened
-  bool modified_ = false;
+  LoadJob* job_ = nullptr;
+  RecentFiles* recent_ = nullptr;
+  SessionKeeper* session_ = nullptr;
+  Layout layout_;
+  bool docks_sized_ = false;  // restored from the settings, or sized at the first show
   QPointer<QMessageBox> error_dialog_;
 };
 

@@ -2,32 +2,145 @@
 
 #include <QApplication>
 #include <QFileInfo>
+#include <QImage>
+#include <QMessageBox>
+#include <QTimer>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "app_setup.hpp"
 #include "main_window.hpp"
+#include "window/draw_watch.hpp"
+#include "window/stall_watch.hpp"
 
 namespace divenav::ui {
 
-int run_main_window(int argc, char** argv) {
-  if (argc > 2) {
-    std::cerr << "divenav: give one FILE to open (or none for the demo dive); see divenav --help\n";
-    return 2;
+namespace {
+
+// A view that has not drawn this long after the dive loaded counts as broken.
+constexpr int kDrawTimeout_ms = 30000;
+
+struct WindowOptions {
+  std::optional<std::string> file;
+  std::optional<std::string> screenshot;
+  std::optional<QSize> size;
+};
+
+std::optional<QSize> parse_size(const std::string& text) {
+  int width = 0;
+  int height = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width < 200 ||
+      height < 150) {
+    return std::nullopt;
   }
-  if (argc == 2 && !std::filesystem::exists(argv[1])) {
-    // Neither a command (main.cpp checked) nor a file: most likely a typo.
-    std::cerr << "divenav: '" << argv[1]
-              << "' is neither a command nor a file (see divenav --help)\n";
+  return QSize(width, height);
+}
+
+// Throws std::invalid_argument with what is wrong.
+WindowOptions parse_options(int argc, char** argv) {
+  WindowOptions options;
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& word = words[i];
+    const auto value = [&]() -> const std::string& {
+      if (i + 1 >= words.size()) throw std::invalid_argument(word + " needs a value");
+      return words[++i];
+    };
+    if (word == "--screenshot") {
+      options.screenshot = value();
+    } else if (word == "--size") {
+      options.size = parse_size(value());
+      if (!options.size) throw std::invalid_argument("--size wants WIDTHxHEIGHT, e.g. 1280x800");
+    } else if (word.rfind("--", 0) == 0) {
+      throw std::invalid_argument("unknown option " + word);
+    } else if (options.file) {
+      throw std::invalid_argument("give one FILE to open (or none for the demo dive)");
+    } else if (!std::filesystem::exists(word)) {
+      // Neither a command (main.cpp checked) nor a file: most likely a typo.
+      throw std::invalid_argument("'" + word + "' is neither a command nor a file");
+    } else {
+      options.file = word;
+    }
+  }
+  return options;
+}
+
+// Saves the window once every view has drawn the loaded dive, then quits with the exit code.
+void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
+                                const QString& png_path) {
+  auto* watch = new DrawWatch(window.view_widgets(), &window);
+  auto* deadline = new QTimer(&window);
+  static double loaded_ms = 0.0;
+  deadline->setSingleShot(true);
+  QObject::connect(&window, &MainWindow::load_finished, &window, [&, watch, deadline](bool ok) {
+    if (!ok) {
+      const QMessageBox* error = window.error_dialog();
+      std::cerr << "divenav: "
+                << (error ? (error->windowTitle() + ": " + error->text()).toStdString()
+                          : std::string("loading was cancelled"))
+                << "\n";
+      QCoreApplication::exit(1);
+      return;
+    }
+    loaded_ms = stalls.elapsed_ms();
+    watch->reset();
+    deadline->start(kDrawTimeout_ms);
+  });
+  QObject::connect(deadline, &QTimer::timeout, &window, [watch] {
+    std::cerr << "divenav: " << watch->pending_names().join(", ").toStdString()
+              << " did not draw within " << kDrawTimeout_ms / 1000
+              << " s of the dive loading; no screenshot\n";
+    QCoreApplication::exit(1);
+  });
+  QObject::connect(watch, &DrawWatch::drawn, &window, [&, deadline, png_path] {
+    deadline->stop();
+    const double drawn_s = stalls.elapsed_ms() / 1000.0;
+    const QImage image = window.grab().toImage();
+    if (image.isNull() || !image.save(png_path, "PNG")) {
+      std::cerr << "divenav: could not write " << png_path.toStdString() << "\n";
+      QCoreApplication::exit(1);
+      return;
+    }
+    std::printf(
+        "wrote %s (%dx%d): dive loaded %.1f s and every view drawn %.1f s after start; longest "
+        "GUI-thread stall %.0f ms (ending %.1f s after start)\n",
+        png_path.toLocal8Bit().constData(), image.width(), image.height(), loaded_ms / 1000.0,
+        drawn_s, stalls.longest_stall_ms(), stalls.longest_stall_end_ms() / 1000.0);
+    std::fflush(stdout);
+    QCoreApplication::exit(0);
+  });
+}
+
+}  // namespace
+
+int run_main_window(int argc, char** argv) {
+  WindowOptions options;
+  try {
+    options = parse_options(argc, argv);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "divenav: " << error.what() << " (see divenav --help)\n";
     return 2;
   }
   set_default_surface_format();
   QApplication application(argc, argv);
   set_application_identity();
-  MainWindow window;
+  const StallWatch stalls;
+  // A screenshot is of the window as it opens the first time, not as it was left.
+  MainWindow window(nullptr,
+                    options.screenshot ? MainWindow::Layout::fresh : MainWindow::Layout::restored);
+  if (options.size) window.resize(*options.size);
+  if (options.screenshot) {
+    take_screenshot_when_drawn(
+        window, stalls, QFileInfo(QString::fromStdString(*options.screenshot)).absoluteFilePath());
+  }
   window.show();
-  if (argc == 2) {
-    window.open_path(QFileInfo(QString::fromLocal8Bit(argv[1])).absoluteFilePath());
+  if (options.file) {
+    window.open_path(QFileInfo(QString::fromLocal8Bit(options.file->c_str())).absoluteFilePath());
   } else {
     window.open_demo();
   }

@@ -5,7 +5,10 @@
 namespace divenav::ui {
 
 // `divenav` opens the window on the demo dive; `divenav FILE` opens a log, a track.csv or a
-// saved session. Returns the application's exit code.
+// saved session. `--screenshot PNG` waits until every view has drawn the dive, saves the window
+// to PNG, prints how long that took and the longest time the window did not answer, and quits
+// (0 when saved; 1 with the reason when FILE cannot be opened or the PNG written);
+// `--size WxH` sets the window's size. Returns the application's exit code.
 int run_main_window(int argc, char** argv);
 
 }  // namespace divenav::ui

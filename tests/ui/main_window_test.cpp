@@ -86,7 +86,7 @@ TEST(MainWindow, OpensTheDemoDiveAndEveryViewDrawsIt) {
   QTest::qWait(100);
   const QImage signal = grab(window.signals_view()->axes_chart());
   signal.save(out + "signals.png");
-  EXPECT_GT(test::count_pixels_near(signal, QColor(214, 39, 40), 30), 200);  // ax
+  EXPECT_GT(test::count_pixels_near(signal, QColor(214, 39, 40), 30), 40);  // ax (a short dock)
 
   window.findChild<QDockWidget*>("depth_dock")->raise();
   QTest::qWait(100);

@@ -75,13 +75,13 @@ SampledSeries min_max_decimate(const std::vector<double>& t_s, const std::vector
   return out;
 }
 
-SampledBand envelope_decimate(const std::vector<double>& t_s, const std::vector<double>& low,
-                              const std::vector<double>& high, double from_s, double to_s,
-                              std::size_t buckets) {
+namespace {
+
+// One point per bucket: the lowest low(i) and highest high(i), at the bucket's mean time.
+template <typename Low, typename High>
+SampledBand thin_band(const std::vector<double>& t_s, Low low, High high, double from_s,
+                      double to_s, std::size_t buckets) {
   SampledBand out;
-  if (t_s.size() != low.size() || t_s.size() != high.size() || buckets == 0 || !(to_s > from_s)) {
-    return out;
-  }
   const auto begin =
       static_cast<std::size_t>(std::lower_bound(t_s.begin(), t_s.end(), from_s) - t_s.begin());
   const auto end =
@@ -99,23 +99,51 @@ SampledBand envelope_decimate(const std::vector<double>& t_s, const std::vector<
     out.high.push_back(highest);
   };
   for (std::size_t i = begin; i < end; ++i) {
-    if (std::isnan(low[i]) || std::isnan(high[i])) continue;
+    const double l = low(i);
+    const double h = high(i);
+    if (std::isnan(l) || std::isnan(h)) continue;
     const auto bucket = static_cast<long>((t_s[i] - from_s) * buckets_per_s);
     if (bucket != current) {
       flush();
       current = bucket;
       time_sum = 0.0;
       count = 0;
-      lowest = low[i];
-      highest = high[i];
+      lowest = l;
+      highest = h;
     }
     time_sum += t_s[i];
     ++count;
-    lowest = std::min(lowest, low[i]);
-    highest = std::max(highest, high[i]);
+    lowest = std::min(lowest, l);
+    highest = std::max(highest, h);
   }
   flush();
   return out;
+}
+
+}  // namespace
+
+SampledBand envelope_decimate(const std::vector<double>& t_s, const std::vector<double>& low,
+                              const std::vector<double>& high, double from_s, double to_s,
+                              std::size_t buckets) {
+  if (t_s.size() != low.size() || t_s.size() != high.size() || buckets == 0 || !(to_s > from_s)) {
+    return {};
+  }
+  return thin_band(
+      t_s, [&](std::size_t i) { return low[i]; }, [&](std::size_t i) { return high[i]; }, from_s,
+      to_s, buckets);
+}
+
+SampledBand band_decimate(const std::vector<double>& t_s, const std::vector<double>* centre,
+                          const std::vector<double>& sigma, double from_s, double to_s,
+                          std::size_t buckets) {
+  if (t_s.size() != sigma.size() || (centre && centre->size() != t_s.size()) || buckets == 0 ||
+      !(to_s > from_s)) {
+    return {};
+  }
+  const auto middle = [&](std::size_t i) { return centre ? (*centre)[i] : 0.0; };
+  return thin_band(
+      t_s, [&](std::size_t i) { return middle(i) - sigma[i]; },
+      [&](std::size_t i) { return middle(i) + sigma[i]; }, from_s, to_s, buckets);
 }
 
 std::vector<double> unwrap_degrees(const std::vector<double>& angles_deg) {

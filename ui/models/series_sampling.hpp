@@ -38,6 +38,13 @@ struct SampledBand {
                                             const std::vector<double>& high, double from_s,
                                             double to_s, std::size_t buckets);
 
+// The band centre ± sigma (centre null: around zero) thinned like envelope_decimate, without
+// building the band's edges first.
+[[nodiscard]] SampledBand band_decimate(const std::vector<double>& t_s,
+                                        const std::vector<double>* centre,
+                                        const std::vector<double>& sigma, double from_s,
+                                        double to_s, std::size_t buckets);
+
 // Angles (deg) made continuous: each step is taken the short way round, so a heading passing
 // north reads 359 → 361 instead of 359 → 1.
 [[nodiscard]] std::vector<double> unwrap_degrees(const std::vector<double>& angles_deg);

@@ -44,7 +44,7 @@ RotationBenchmarkResult run_rotation_benchmark(const std::shared_ptr<const DiveD
                   suggested_depth_exaggeration(data->track));
   scene.set_simplify_still_picture(settings.level_of_detail);
   VtkViewWidget widget;
-  widget.render_window()->AddRenderer(scene.renderer());
+  scene.attach(widget.render_window());
   widget.resize(settings.size);
   widget.show();
   QElapsedTimer waiting;

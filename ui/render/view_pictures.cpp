@@ -92,7 +92,8 @@ bool needs_display(ViewId view) {
 }
 
 QImage render_2d_view(ViewId view, const std::shared_ptr<const DiveData>& data,
-                      const ViewState& state, double cursor_t_s, QSize size) {
+                      const ViewState& state, double cursor_t_s, QSize size,
+                      std::shared_ptr<const PreparedViews> views) {
   DiveDocument document;
   TimeCursor cursor;
   std::unique_ptr<QWidget> widget = make_view(view, &document, &cursor, state);
@@ -105,7 +106,7 @@ QImage render_2d_view(ViewId view, const std::shared_ptr<const DiveData>& data,
   const QSize layout_size(static_cast<int>(std::ceil(size.width() * enlarge)),
                           static_cast<int>(std::ceil(size.height() * enlarge)));
   widget->resize(layout_size);
-  document.set_data(data);
+  document.set_data(data, std::move(views));
   const Track& track = data->track;
   if (track.size()) cursor.set_range(track.t_s.front(), track.t_s.back());
   cursor.set_time_s(cursor_t_s);
@@ -121,11 +122,17 @@ QImage render_2d_view(ViewId view, const std::shared_ptr<const DiveData>& data,
 }
 
 QImage render_3d_view(const std::shared_ptr<const DiveData>& data, const ViewState& state,
-                      double cursor_t_s, QSize size) {
+                      double cursor_t_s, QSize size, std::shared_ptr<const PreparedViews> views) {
   TrackScene scene;
   if (const auto colouring = colouring_from_name(state.colouring)) scene.set_colouring(*colouring);
-  scene.set_track(std::shared_ptr<const Track>(data, &data->track),
-                  state.depth_exaggeration.value_or(suggested_depth_exaggeration(data->track)));
+  const std::shared_ptr<const Track> track(data, &data->track);
+  if (views &&
+      (!state.depth_exaggeration || *state.depth_exaggeration == views->track_3d->exaggeration)) {
+    scene.set_track(track, views->track_3d);
+  } else {
+    scene.set_track(track,
+                    state.depth_exaggeration.value_or(suggested_depth_exaggeration(data->track)));
+  }
   if (data->track.size()) scene.set_cursor_index(nearest_index(data->track.t_s, cursor_t_s));
   // Text and markers have pixel sizes: a small picture is rendered at least 800x600 (same
   // aspect ratio) and scaled down, so it looks like the window, only smaller.
@@ -136,7 +143,7 @@ QImage render_3d_view(const std::shared_ptr<const DiveData>& data, const ViewSta
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   window->SetSize(render_size.width(), render_size.height());
-  window->AddRenderer(scene.renderer());
+  scene.attach(window);
   scene.reset_camera();
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -155,11 +162,44 @@ QImage render_3d_view(const std::shared_ptr<const DiveData>& data, const ViewSta
                 source + static_cast<std::size_t>(row) * dims[0] * 3,
                 static_cast<std::size_t>(dims[0]) * 3);
   }
-  window->RemoveRenderer(scene.renderer());
+  scene.detach(window);
   window->Finalize();
   if (image.size() != size)
     image = image.scaled(size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
   return image;
+}
+
+namespace {
+
+std::array<double, 4> viewport_px(vtkRenderer* renderer, QSize size) {
+  const double* v = renderer->GetViewport();
+  return {v[0] * size.width(), v[2] * size.width(), v[1] * size.height(), v[3] * size.height()};
+}
+
+}  // namespace
+
+ThreeDimensionalLayout lay_out_3d_view(const std::shared_ptr<const DiveData>& data, QSize size) {
+  TrackScene scene;
+  scene.set_track(std::shared_ptr<const Track>(data, &data->track),
+                  suggested_depth_exaggeration(data->track));
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(size.width(), size.height());
+  scene.attach(window);
+  scene.reset_camera();
+  window->Render();
+  ThreeDimensionalLayout layout;
+  layout.scene_px = viewport_px(scene.renderer(), size);
+  layout.caption_strip_px = viewport_px(scene.caption_renderer(), size);
+  layout.legend_column_px = viewport_px(scene.legend_renderer(), size);
+  const std::array<double, 4> text = scene.caption_box();  // in the strip's pixels
+  layout.caption_text_px = {
+      text[0] + layout.caption_strip_px[0], text[1] + layout.caption_strip_px[0],
+      text[2] + layout.caption_strip_px[2], text[3] + layout.caption_strip_px[2]};
+  scene.detach(window);
+  window->Finalize();
+  return layout;
 }
 
 }  // namespace divenav::ui

@@ -45,7 +45,7 @@ void CurveChartView::set_curves(std::vector<Curve> curves, const QString& y_titl
   y_axis_->setTitleText(y_title);
   for (const Curve& curve : curves_) {
     QAreaSeries* band = nullptr;
-    if (!curve.band_low.empty()) {
+    if (curve.band_sigma) {
       band = new QAreaSeries(new QLineSeries(), new QLineSeries());
       band->upperSeries()->setParent(band);  // the area series does not own its edges
       band->lowerSeries()->setParent(band);
@@ -109,7 +109,7 @@ void CurveChartView::refill(double from_s, double to_s) {
   };
   for (std::size_t k = 0; k < curves_.size(); ++k) {
     const Curve& curve = curves_[k];
-    const SampledSeries thin = min_max_decimate(*curve.t_s, curve.values, from_s, to_s, buckets);
+    const SampledSeries thin = min_max_decimate(*curve.t_s, *curve.values, from_s, to_s, buckets);
     QList<QPointF> points;
     points.reserve(static_cast<qsizetype>(thin.t_s.size()));
     for (std::size_t i = 0; i < thin.t_s.size(); ++i) {
@@ -119,7 +119,8 @@ void CurveChartView::refill(double from_s, double to_s) {
     lines_[k]->replace(points);
     if (QAreaSeries* band = bands_[k]) {
       const SampledBand thin_band =
-          envelope_decimate(*curve.t_s, curve.band_low, curve.band_high, from_s, to_s, buckets);
+          band_decimate(*curve.t_s, curve.band_around_zero ? nullptr : curve.values.get(),
+                        *curve.band_sigma, from_s, to_s, buckets);
       QList<QPointF> lower;
       QList<QPointF> upper;
       for (std::size_t i = 0; i < thin_band.t_s.size(); ++i) {
@@ -145,11 +146,8 @@ void CurveChartView::refill(double from_s, double to_s) {
   const double margin = std::max(0.05 * (high - low), 1e-6);
   const double labels = std::clamp(chart()->plotArea().height() / 40.0, 2.0, 8.0);
   const double step = nice_step((high - low + 2 * margin) / labels);
-  y_axis_->setRange(std::floor((low - margin) / step) * step,
-                    std::ceil((high + margin) / step) * step);
-  y_axis_->setTickType(QValueAxis::TicksDynamic);
-  y_axis_->setTickAnchor(0.0);
-  y_axis_->setTickInterval(step);
+  set_value_axis(y_axis_, std::floor((low - margin) / step) * step,
+                 std::ceil((high + margin) / step) * step, step);
   y_axis_->setLabelFormat(step < 1.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
 }
 

@@ -19,10 +19,13 @@ struct Curve {
   QColor colour;
   Qt::PenStyle style = Qt::SolidLine;
   double width = 1.5;
-  std::shared_ptr<const std::vector<double>> t_s;  // shared: a 2-hour log has 720,000 samples
-  std::vector<double> values;
-  std::vector<double> band_low;  // empty, or a band drawn translucent behind the curve
-  std::vector<double> band_high;
+  // Shared, not copied: a 2-hour log has 720,000 samples per curve.
+  std::shared_ptr<const std::vector<double>> t_s;
+  std::shared_ptr<const std::vector<double>> values;
+  // Null, or a ±band_sigma band drawn translucent behind the curve: around the curve itself, or
+  // around zero (e.g. the σ a method claims, behind its residuals).
+  std::shared_ptr<const std::vector<double>> band_sigma;
+  bool band_around_zero = false;
   QString band_name;
 };
 

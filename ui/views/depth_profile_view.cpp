@@ -63,98 +63,63 @@ DepthProfileView::DepthProfileView(DiveDocument* document, TimeCursor* cursor, Q
   temperature_axis_->setLabelsColor(QColor(150, 95, 20));
   temperature_axis_->setTitleBrush(QColor(150, 95, 20));
 
+  // Fast ascents are drawn over the depth line (paint_fast_ascents); this empty series only
+  // gives them their legend entry, however many there are.
+  fast_ascent_legend_ = new QLineSeries(this);
+  fast_ascent_legend_->setName(tr("Ascent faster than 10 m/min"));
+  fast_ascent_legend_->setPen(QPen(qt_colour(warning_colour()), 4.0));
+  chart()->addSeries(fast_ascent_legend_);
+  fast_ascent_legend_->attachAxis(time_axis());
+  fast_ascent_legend_->attachAxis(depth_axis_);
+
   connect(this, &TimeChartView::visible_span_changed, this, &DepthProfileView::refill);
   connect(document_, &DiveDocument::changed, this, &DepthProfileView::on_document_changed);
   on_document_changed();
 }
 
 void DepthProfileView::on_document_changed() {
-  for (QLineSeries* series : fast_ascents_) {
-    chart()->removeSeries(series);
-    delete series;
-  }
-  fast_ascents_.clear();
-  mode_counts_.clear();
   const auto& data = *document_->data();
   const Track& track = data.track;
-  if (track.size() < 2) {
+  const DepthBands& bands = document_->views()->depth;
+  const bool has_track = track.size() >= 2;
+  fast_ascent_legend_->setVisible(has_track && !data.fast_ascents.empty());
+  if (!has_track) {
+    depth_->clear();
+    temperature_->clear();
     set_unavailable_message(tr("No dive loaded."));
     return;
   }
-  const bool has_depth = std::any_of(track.depth_m.begin(), track.depth_m.end(),
-                                     [](double d) { return !std::isnan(d); });
-  set_unavailable_message(has_depth ? QString()
-                                    : tr("Depth is not available for this log: it has no "
-                                         "pressure or depth column."));
-  mode_counts_.assign(kModeCount, std::vector<unsigned>(track.size() + 1, 0));
-  for (std::size_t i = 0; i < track.size(); ++i) {
-    for (int m = 0; m < kModeCount; ++m) {
-      mode_counts_[m][i + 1] = mode_counts_[m][i] + (static_cast<int>(track.mode[i]) == m ? 1 : 0);
-    }
-  }
-  for (std::size_t k = 0; k < data.fast_ascents.size(); ++k) {
-    auto* series = new QLineSeries(this);
-    series->setName(tr("Ascent faster than 10 m/min"));
-    const Rgb c = warning_colour();
-    series->setPen(QPen(qt_colour(c), 4.0));
-    chart()->addSeries(series);
-    series->attachAxis(time_axis());
-    series->attachAxis(depth_axis_);
-    if (k > 0) {  // one legend entry for all of them
-      for (QLegendMarker* marker : chart()->legend()->markers(series)) marker->setVisible(false);
-    }
-    fast_ascents_.push_back(series);
-  }
-  double deepest = 1.0;
-  for (const double d : track.depth_m) {
-    if (!std::isnan(d)) deepest = std::max(deepest, d);
-  }
-  depth_axis_->setRange(0.0, deepest * 1.08);
-  depth_axis_->setTickType(QValueAxis::TicksDynamic);
-  depth_axis_->setTickAnchor(0.0);
-  depth_axis_->setTickInterval(nice_step(deepest / 5.0));
-  double coldest = std::numeric_limits<double>::infinity();
-  double warmest = -coldest;
-  for (const double v : track.temp_c) {
-    if (std::isnan(v)) continue;
-    coldest = std::min(coldest, v);
-    warmest = std::max(warmest, v);
-  }
-  const bool has_temperature = std::isfinite(coldest);
+  set_unavailable_message(bands.has_depth ? QString()
+                                          : tr("Depth is not available for this log: it has no "
+                                               "pressure or depth column."));
+  set_value_axis(depth_axis_, 0.0, bands.deepest_m * 1.08, nice_step(bands.deepest_m / 5.0));
+  const bool has_temperature = bands.temperature_c.has_value();
   temperature_->setVisible(has_temperature);
   temperature_axis_->setVisible(has_temperature);
   if (has_temperature) {
+    const auto [coldest, warmest] = *bands.temperature_c;
     const double step = nice_step((warmest - coldest + 1.0) / 5.0);
-    temperature_axis_->setRange(std::floor((coldest - 0.5) / step) * step,
-                                std::ceil((warmest + 0.5) / step) * step);
-    temperature_axis_->setTickType(QValueAxis::TicksDynamic);
-    temperature_axis_->setTickAnchor(0.0);
-    temperature_axis_->setTickInterval(step);
+    set_value_axis(temperature_axis_, std::floor((coldest - 0.5) / step) * step,
+                   std::ceil((warmest + 0.5) / step) * step, step);
     temperature_axis_->setLabelFormat(step < 1.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
   }
   set_time_span(track.t_s.front(), track.t_s.back());
 }
 
 void DepthProfileView::refill(double from_s, double to_s) {
-  const auto& data = *document_->data();
-  const Track& track = data.track;
+  const Track& track = document_->track();
   if (track.size() < 2) return;
   const std::size_t buckets = bucket_count();
   fill_series(depth_, min_max_decimate(track.t_s, track.depth_m, from_s, to_s, buckets),
               time_origin_s());
   fill_series(temperature_, min_max_decimate(track.t_s, track.temp_c, from_s, to_s, buckets),
               time_origin_s());
-  for (std::size_t k = 0; k < fast_ascents_.size(); ++k) {
-    const FastAscent& ascent = data.fast_ascents[k];
-    fill_series(fast_ascents_[k],
-                min_max_decimate(track.t_s, track.depth_m, ascent.start_s, ascent.end_s, buckets),
-                time_origin_s());
-  }
 }
 
 void DepthProfileView::paint_bands(QPainter* painter, const QRectF& plot) {
   const Track& track = document_->track();
-  if (mode_counts_.empty() || track.size() < 2) return;
+  const auto& mode_counts = document_->views()->depth.mode_counts;
+  if (track.size() < 2 || mode_counts[0].size() != track.size() + 1) return;
   // One band colour per pixel column: the mode most samples in that column are in.
   int previous_mode = -1;
   double run_start = plot.left();
@@ -170,7 +135,7 @@ void DepthProfileView::paint_bands(QPainter* painter, const QRectF& plot) {
     int dominant = 0;
     unsigned most = 0;
     for (int m = 0; m < kModeCount; ++m) {
-      const unsigned count = mode_counts_[m][std::min(b, track.size())] - mode_counts_[m][a];
+      const unsigned count = mode_counts[m][std::min(b, track.size())] - mode_counts[m][a];
       if (count > most) {
         most = count;
         dominant = m;
@@ -185,7 +150,26 @@ void DepthProfileView::paint_bands(QPainter* painter, const QRectF& plot) {
   flush(plot.right());
 }
 
+void DepthProfileView::paint_fast_ascents(QPainter* painter) {
+  const auto& data = *document_->data();
+  const Track& track = data.track;
+  const Rgb c = warning_colour();
+  painter->setPen(QPen(qt_colour(c), 4.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+  for (const FastAscent& ascent : data.fast_ascents) {
+    if (ascent.end_s < visible_from_s() || ascent.start_s > visible_to_s()) continue;
+    const SampledSeries thin =
+        min_max_decimate(track.t_s, track.depth_m, std::max(ascent.start_s, visible_from_s()),
+                         std::min(ascent.end_s, visible_to_s()), 64);
+    QPolygonF line;
+    for (std::size_t i = 0; i < thin.t_s.size(); ++i) {
+      line << chart()->mapToPosition(QPointF(minutes_of(thin.t_s[i]), thin.value[i]), depth_);
+    }
+    painter->drawPolyline(line);
+  }
+}
+
 void DepthProfileView::paint_overlay(QPainter* painter, const QRectF& plot) {
+  paint_fast_ascents(painter);
   // The band legend (the chart's own legend lists the series).
   const std::pair<MotionMode, QString> entries[] = {{MotionMode::kick, tr("kick")},
                                                     {MotionMode::glide, tr("glide")},

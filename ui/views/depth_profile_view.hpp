@@ -26,15 +26,14 @@ class DepthProfileView : public TimeChartView {
  private:
   void on_document_changed();
   void refill(double from_s, double to_s);
+  void paint_fast_ascents(QPainter* painter);
 
   DiveDocument* document_;
   QLineSeries* depth_ = nullptr;
   QLineSeries* temperature_ = nullptr;
-  std::vector<QLineSeries*> fast_ascents_;
+  QLineSeries* fast_ascent_legend_ = nullptr;
   class QValueAxis* depth_axis_ = nullptr;
   class QValueAxis* temperature_axis_ = nullptr;
-  // Cumulative sample counts per motion mode, for the dominant mode of any time span.
-  std::vector<std::vector<unsigned>> mode_counts_;
 };
 
 }  // namespace divenav::ui

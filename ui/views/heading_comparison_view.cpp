@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "models/dive_document.hpp"
-#include "models/series_sampling.hpp"
+#include "models/view_preparation.hpp"
 #include "views/curve_chart_view.hpp"
 
 namespace divenav::ui {
@@ -20,27 +20,6 @@ namespace {
 const QColor kMethodColours[] = {QColor(230, 159, 0),  QColor(86, 180, 233),  QColor(0, 158, 115),
                                  QColor(213, 94, 0),   QColor(204, 121, 167), QColor(0, 114, 178),
                                  QColor(120, 120, 120)};
-
-// Unwrapped, shifted by whole turns to start near `near_deg` (so the curves overlay).
-std::vector<double> unwrapped_near(const std::vector<double>& heading_deg, double near_deg) {
-  std::vector<double> out = unwrap_degrees(heading_deg);
-  const auto first = std::find_if(out.begin(), out.end(), [](double v) { return !std::isnan(v); });
-  if (first == out.end() || std::isnan(near_deg)) return out;
-  const double turns = std::round((near_deg - *first) / 360.0);
-  for (double& v : out) v += 360.0 * turns;
-  return out;
-}
-
-bool is_smoother(const MethodHeading& h) {
-  return h.role == HeadingRole::method && h.label.rfind("smoother", 0) == 0;
-}
-
-std::vector<double> band_edge(const std::vector<double>& centre, const std::vector<double>& sigma,
-                              double sign) {
-  std::vector<double> out(centre.size());
-  for (std::size_t i = 0; i < centre.size(); ++i) out[i] = centre[i] + sign * sigma[i];
-  return out;
-}
 
 }  // namespace
 
@@ -88,7 +67,7 @@ void HeadingComparisonView::on_document_changed() {
   int preferred = -1;
   for (const MethodHeading& h : data.headings) {
     if (h.sigma_deg.empty()) continue;
-    if (is_smoother(h) || (preferred < 0 && h.role == HeadingRole::track))
+    if (is_smoother_heading(h) || (preferred < 0 && h.role == HeadingRole::track))
       preferred = band_box_->count();
     band_box_->addItem(QString::fromStdString(h.label));
   }
@@ -98,28 +77,23 @@ void HeadingComparisonView::on_document_changed() {
 
 void HeadingComparisonView::rebuild() {
   const DiveData& data = *document_->data();
-  if (data.track.size() < 2 || data.headings.empty()) {
+  const HeadingCurves& prepared = document_->views()->heading;
+  if (data.track.size() < 2 || data.headings.empty() ||
+      prepared.unwrapped_deg.size() != data.headings.size()) {
     headings_->clear_curves(tr("No dive loaded."));
     residuals_->clear_curves(QString());
+    residuals_->hide();
     note_->clear();
     return;
   }
   const double start_s = data.track.t_s.front();
   const double end_s = data.track.t_s.back();
   const std::string banded = band_box_->currentText().toStdString();
-  const MethodHeading* reference = nullptr;
-  for (const MethodHeading& h : data.headings) {
-    if (h.role == HeadingRole::truth) reference = &h;
-  }
-  const bool against_truth = reference != nullptr;
-  if (!reference) {
-    for (const MethodHeading& h : data.headings) {
-      if (is_smoother(h)) reference = &h;
-    }
-  }
+  const MethodHeading* reference =
+      prepared.reference >= 0 ? &data.headings[static_cast<std::size_t>(prepared.reference)]
+                              : nullptr;
 
   std::vector<Curve> curves;
-  double first_heading = std::nan("");
   for (std::size_t k = 0; k < data.headings.size(); ++k) {
     const MethodHeading& h = data.headings[k];
     Curve curve;
@@ -129,15 +103,9 @@ void HeadingComparisonView::rebuild() {
     curve.style = h.role == HeadingRole::truth ? Qt::DashLine : Qt::SolidLine;
     curve.width = h.role == HeadingRole::truth ? 1.6 : 1.3;
     curve.t_s = h.t_s;
-    curve.values = unwrapped_near(h.heading_deg, first_heading);
-    if (std::isnan(first_heading)) {
-      const auto first = std::find_if(curve.values.begin(), curve.values.end(),
-                                      [](double v) { return !std::isnan(v); });
-      if (first != curve.values.end()) first_heading = *first;
-    }
-    if (h.label == banded && h.sigma_deg.size() == h.heading_deg.size()) {
-      curve.band_low = band_edge(curve.values, h.sigma_deg, -1.0);
-      curve.band_high = band_edge(curve.values, h.sigma_deg, +1.0);
+    curve.values = prepared.unwrapped_deg[k];
+    if (h.label == banded && prepared.sigma_deg[k]) {
+      curve.band_sigma = prepared.sigma_deg[k];
       curve.band_name = curve.name + tr(" ±1σ");
     }
     curves.push_back(std::move(curve));
@@ -169,33 +137,29 @@ void HeadingComparisonView::rebuild() {
     return;
   }
   residuals_->show();
-  const std::vector<double> reference_unwrapped = unwrap_degrees(reference->heading_deg);
   std::vector<Curve> residual_curves;
   for (std::size_t k = 0; k < data.headings.size(); ++k) {
+    if (!prepared.residual_deg[k]) continue;  // the reference itself, or the truth
     const MethodHeading& h = data.headings[k];
-    if (&h == reference || h.role == HeadingRole::truth) continue;
     Curve curve;
     curve.name = QString::fromStdString(h.label);
     curve.colour = kMethodColours[k % std::size(kMethodColours)];
     curve.width = 1.2;
     curve.t_s = h.t_s;
-    curve.values.resize(h.heading_deg.size());
-    for (std::size_t i = 0; i < h.heading_deg.size(); ++i) {
-      const double truth = value_at(*reference->t_s, reference_unwrapped, (*h.t_s)[i]);
-      curve.values[i] = wrap_180(h.heading_deg[i] - truth);
-    }
-    if (h.label == banded && h.sigma_deg.size() == h.heading_deg.size()) {
-      curve.band_low = band_edge(std::vector<double>(h.sigma_deg.size(), 0.0), h.sigma_deg, -1.0);
-      curve.band_high = band_edge(std::vector<double>(h.sigma_deg.size(), 0.0), h.sigma_deg, +1.0);
+    curve.values = prepared.residual_deg[k];
+    if (h.label == banded && prepared.sigma_deg[k]) {
+      curve.band_sigma = prepared.sigma_deg[k];
+      curve.band_around_zero = true;
       curve.band_name = tr("±1σ claimed by %1").arg(curve.name);
     }
     residual_curves.push_back(std::move(curve));
   }
   const QString reference_name = QString::fromStdString(reference->label);
-  residuals_->set_curves(std::move(residual_curves),
-                         tr("Heading − %1 (°)").arg(against_truth ? tr("truth") : tr("smoother")),
-                         start_s, end_s);
-  text += against_truth
+  residuals_->set_curves(
+      std::move(residual_curves),
+      tr("Heading − %1 (°)").arg(prepared.against_truth ? tr("truth") : tr("smoother")), start_s,
+      end_s);
+  text += prepared.against_truth
               ? tr("Residuals against the simulator's truth: a well-calibrated σ band holds about "
                    "68% of its method's error.")
               : tr("No truth for a real log: residuals are against the %1, the best estimate.")

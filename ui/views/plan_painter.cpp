@@ -10,8 +10,10 @@
 #include "geo/georeference.hpp"
 #include "models/colour_scheme.hpp"
 #include "models/dive_data.hpp"
+#include "models/prepared_views.hpp"
 #include "models/series_sampling.hpp"
 #include "models/text_format.hpp"
+#include "views/label_placer.hpp"
 
 namespace divenav::ui {
 
@@ -33,43 +35,63 @@ Eigen::Vector2d en_of(const Track& track, std::size_t i) {
   return track.position_enu_m[i].head<2>();
 }
 
-void paint_metre_grid(QPainter& p, const PlanFrame& f) {
+// A label to place: its text, font and candidate boxes, most preferred first.
+struct PendingLabel {
+  QString text;
+  QFont font;
+  QColor colour;
+  std::vector<QRectF> candidates;
+};
+
+QFont small_font(const QPainter& p, int size_pt, QFont::Weight weight = QFont::Normal) {
+  return QFont(p.font().family(), size_pt, weight);
+}
+
+QRectF text_box(const QFont& font, const QString& label) {
+  const QFontMetricsF m(font);
+  return QRectF(0, 0, m.horizontalAdvance(label) + 4, m.height());
+}
+
+// East labels sit along the bottom edge, north labels along the left edge.
+void paint_metre_grid(QPainter& p, const PlanFrame& f, std::vector<PendingLabel>& labels) {
   const double width_m = f.rect.width() * f.metres_per_px;
-  const double step = nice_step(width_m / 6.0);
+  const double step = nice_step(width_m / 5.0);
   const Eigen::Vector2d low = f.to_world(f.rect.bottomLeft());
   const Eigen::Vector2d high = f.to_world(f.rect.topRight());
-  p.setFont(QFont(p.font().family(), 8));
-  const QFontMetrics metrics = p.fontMetrics();
+  const QFont font = small_font(p, 8);
+  const int decimals = step < 1 ? 1 : 0;
   for (double e = std::ceil(low.x() / step) * step; e <= high.x(); e += step) {
     const double x = f.to_screen({e, 0.0}).x();
     p.setPen(QPen(kGrid, std::fabs(e) < 1e-9 ? 1.6 : 0.8));
     p.drawLine(QPointF(x, f.rect.top()), QPointF(x, f.rect.bottom()));
-    p.setPen(kGridLabel);
-    p.drawText(QPointF(x + 3, f.rect.bottom() - 4),
-               text(format_number(e, step < 1 ? 1 : 0) + " m E"));
+    const QString label = text(format_number(e, decimals) + " m E");
+    const QRectF box = text_box(font, label);
+    labels.push_back(
+        {label, font, kGridLabel, {box.translated(x + 2, f.rect.bottom() - box.height() - 2)}});
   }
   for (double n = std::ceil(low.y() / step) * step; n <= high.y(); n += step) {
     const double y = f.to_screen({0.0, n}).y();
     p.setPen(QPen(kGrid, std::fabs(n) < 1e-9 ? 1.6 : 0.8));
     p.drawLine(QPointF(f.rect.left(), y), QPointF(f.rect.right(), y));
-    p.setPen(kGridLabel);
-    p.drawText(QPointF(f.rect.left() + 3, y - 3),
-               text(format_number(n, step < 1 ? 1 : 0) + " m N"));
+    const QString label = text(format_number(n, decimals) + " m N");
+    const QRectF box = text_box(font, label);
+    labels.push_back(
+        {label, font, kGridLabel, {box.translated(f.rect.left() + 2, y - box.height() - 1)}});
   }
-  (void)metrics;
 }
 
-void paint_lat_lon_grid(QPainter& p, const PlanFrame& f, const LatLon& origin) {
+void paint_lat_lon_grid(QPainter& p, const PlanFrame& f, const LatLon& origin,
+                        std::vector<PendingLabel>& labels) {
   const Georeference geo(origin.lat_deg, origin.lon_deg);
   const Eigen::Vector2d low = f.to_world(f.rect.bottomLeft());
   const Eigen::Vector2d high = f.to_world(f.rect.topRight());
   const LatLon south_west = geo.to_lat_lon(low.x(), low.y());
   const LatLon north_east = geo.to_lat_lon(high.x(), high.y());
-  const double lat_step = nice_step((north_east.lat_deg - south_west.lat_deg) / 5.0);
-  const double lon_step = nice_step((north_east.lon_deg - south_west.lon_deg) / 5.0);
+  const double lat_step = nice_step((north_east.lat_deg - south_west.lat_deg) / 4.0);
+  const double lon_step = nice_step((north_east.lon_deg - south_west.lon_deg) / 4.0);
   const int decimals =
       static_cast<int>(std::clamp(std::ceil(-std::log10(std::min(lat_step, lon_step))), 0.0, 8.0));
-  p.setFont(QFont(p.font().family(), 8));
+  const QFont font = small_font(p, 8);
   constexpr int kSamples = 24;  // lines of constant latitude/longitude are drawn as polylines
   for (double lat = std::ceil(south_west.lat_deg / lat_step) * lat_step; lat <= north_east.lat_deg;
        lat += lat_step) {
@@ -81,9 +103,13 @@ void paint_lat_lon_grid(QPainter& p, const PlanFrame& f, const LatLon& origin) {
     }
     p.setPen(QPen(kGrid, 0.8));
     p.drawPolyline(line);
-    p.setPen(kGridLabel);
-    p.drawText(line.first() + QPointF(3, -3),
-               QString("%1° %2").arg(std::fabs(lat), 0, 'f', decimals).arg(lat >= 0 ? 'N' : 'S'));
+    const QString label =
+        QString("%1° %2").arg(std::fabs(lat), 0, 'f', decimals).arg(lat >= 0 ? 'N' : 'S');
+    const QRectF box = text_box(font, label);
+    labels.push_back({label,
+                      font,
+                      kGridLabel,
+                      {box.translated(f.rect.left() + 2, line.first().y() - box.height() - 1)}});
   }
   for (double lon = std::ceil(south_west.lon_deg / lon_step) * lon_step; lon <= north_east.lon_deg;
        lon += lon_step) {
@@ -95,9 +121,13 @@ void paint_lat_lon_grid(QPainter& p, const PlanFrame& f, const LatLon& origin) {
     }
     p.setPen(QPen(kGrid, 0.8));
     p.drawPolyline(line);
-    p.setPen(kGridLabel);
-    p.drawText(line.first() + QPointF(3, -4),
-               QString("%1° %2").arg(std::fabs(lon), 0, 'f', decimals).arg(lon >= 0 ? 'E' : 'W'));
+    const QString label =
+        QString("%1° %2").arg(std::fabs(lon), 0, 'f', decimals).arg(lon >= 0 ? 'E' : 'W');
+    const QRectF box = text_box(font, label);
+    labels.push_back({label,
+                      font,
+                      kGridLabel,
+                      {box.translated(line.first().x() + 2, f.rect.bottom() - box.height() - 2)}});
   }
 }
 
@@ -125,11 +155,11 @@ void paint_ellipses(QPainter& p, const PlanFrame& f, const Track& track, double 
 }
 
 // A track as one polyline thinned to what the pixels can show (a point closer than
-// `min_gap_px` to the last one drawn adds nothing), the last sample always kept.
-void paint_path(QPainter& p, const PlanFrame& f, const Track& track, const QPen& pen,
-                double min_gap_px) {
-  if (track.size() < 2) return;
+// `min_gap_px` to the last one drawn adds nothing), the last sample always kept. Returns it.
+QPolygonF paint_path(QPainter& p, const PlanFrame& f, const Track& track, const QPen& pen,
+                     double min_gap_px) {
   QPolygonF line;
+  if (track.size() < 2) return line;
   QPointF last(std::numeric_limits<double>::infinity(), 0.0);
   for (std::size_t i = 0; i < track.size(); ++i) {
     const QPointF point = f.to_screen(en_of(track, i));
@@ -142,21 +172,39 @@ void paint_path(QPainter& p, const PlanFrame& f, const Track& track, const QPen&
   }
   p.setPen(pen);
   p.drawPolyline(line);
+  return line;
 }
 
-void paint_marker(QPainter& p, const QPointF& at, Rgb colour, const QString& label) {
+// Boxes of `size` around a mark at `at`, `gap_px` away: right, left, above, below, then the
+// diagonals.
+std::vector<QRectF> around(const QPointF& at, const QSizeF& size, double gap_px) {
+  const double w = size.width();
+  const double h = size.height();
+  const std::vector<QPointF> corners = {
+      {at.x() + gap_px, at.y() - h / 2},          {at.x() - gap_px - w, at.y() - h / 2},
+      {at.x() - w / 2, at.y() - gap_px - h},      {at.x() - w / 2, at.y() + gap_px},
+      {at.x() + gap_px, at.y() - gap_px - h},     {at.x() + gap_px, at.y() + gap_px},
+      {at.x() - gap_px - w, at.y() - gap_px - h}, {at.x() - gap_px - w, at.y() + gap_px}};
+  std::vector<QRectF> out;
+  for (const QPointF& corner : corners) out.emplace_back(corner, size);
+  return out;
+}
+
+void paint_marker(QPainter& p, const QPointF& at, Rgb colour, const QString& label,
+                  std::vector<PendingLabel>& labels) {
   p.setPen(QPen(Qt::white, 1.5));
   p.setBrush(qt_colour(colour));
   p.drawEllipse(at, 6.0, 6.0);
   p.setBrush(Qt::NoBrush);
-  p.setFont(QFont(p.font().family(), 9, QFont::Bold));
-  p.setPen(qt_colour(colour));
-  p.drawText(at + QPointF(9, -7), label);
+  const QFont font = small_font(p, 9, QFont::Bold);
+  labels.push_back({label, font, qt_colour(colour), around(at, text_box(font, label).size(), 9)});
 }
 
-void paint_fixes(QPainter& p, const PlanFrame& f, const DiveData& data) {
+void paint_fixes(QPainter& p, const PlanFrame& f, const DiveData& data,
+                 std::vector<PendingLabel>& labels) {
   if (!data.log || !data.track.origin) return;
   const Georeference geo(data.track.origin->lat_deg, data.track.origin->lon_deg);
+  const QFont font = small_font(p, 8);
   for (const SurfaceFix& fix : data.log->fixes) {
     const QPointF at = f.to_screen(geo.to_enu_m(fix.lat_deg, fix.lon_deg).head<2>());
     QPolygonF triangle;
@@ -165,8 +213,9 @@ void paint_fixes(QPainter& p, const PlanFrame& f, const DiveData& data) {
     p.setBrush(QColor(255, 214, 0));
     p.drawPolygon(triangle);
     p.setBrush(Qt::NoBrush);
-    p.setFont(QFont(p.font().family(), 8));
-    p.drawText(at + QPointF(10, 12), QString("GPS fix ±%1 m").arg(fix.sigma_m, 0, 'f', 0));
+    const QString label = QString("GPS fix ±%1 m").arg(fix.sigma_m, 0, 'f', 0);
+    labels.push_back(
+        {label, font, QColor(20, 20, 20), around(at, text_box(font, label).size(), 11)});
   }
 }
 
@@ -192,41 +241,50 @@ void paint_cursor(QPainter& p, const PlanFrame& f, const Track& track, double cu
   p.setBrush(Qt::NoBrush);
 }
 
-void paint_scale_bar(QPainter& p, const PlanFrame& f) {
+// Bottom left; returns the box it takes.
+QRectF paint_scale_bar(QPainter& p, const PlanFrame& f, std::vector<QRectF>& texts) {
   const double length_m = nice_step(f.rect.width() * f.metres_per_px / 5.0);
   const double length_px = length_m / f.metres_per_px;
-  const QPointF start = f.rect.bottomLeft() + QPointF(16, -26);
-  p.fillRect(QRectF(start + QPointF(-6, -18), QSizeF(length_px + 12, 28)),
-             QColor(255, 255, 255, 210));
+  const QPointF start = f.rect.bottomLeft() + QPointF(14, -12);
+  const QFont font = small_font(p, 9);
+  const double text_height = QFontMetricsF(font).height();
+  const QRectF box(start + QPointF(-6, -text_height - 8), QSizeF(length_px + 12, text_height + 14));
+  p.fillRect(box, QColor(255, 255, 255, 215));
   p.setPen(QPen(kInk, 2.0));
   p.drawLine(start, start + QPointF(length_px, 0));
-  p.drawLine(start + QPointF(0, -5), start + QPointF(0, 5));
-  p.drawLine(start + QPointF(length_px, -5), start + QPointF(length_px, 5));
-  p.setFont(QFont(p.font().family(), 9));
-  p.drawText(QRectF(start + QPointF(0, -18), QSizeF(length_px, 14)), Qt::AlignCenter,
-             text(format_number(length_m, length_m < 1 ? 1 : 0) + " m"));
+  p.drawLine(start + QPointF(0, -5), start + QPointF(0, 4));
+  p.drawLine(start + QPointF(length_px, -5), start + QPointF(length_px, 4));
+  p.setFont(font);
+  const QRectF label(start + QPointF(0, -text_height - 5), QSizeF(length_px, text_height));
+  p.drawText(label, Qt::AlignCenter, text(format_number(length_m, length_m < 1 ? 1 : 0) + " m"));
+  texts.push_back(label);
+  return box;
 }
 
-void paint_north_arrow(QPainter& p, const PlanFrame& f) {
-  const QPointF base = f.rect.topRight() + QPointF(-26, 46);
+// Top right; returns the box it takes.
+QRectF paint_north_arrow(QPainter& p, const PlanFrame& f, std::vector<QRectF>& texts) {
+  const QPointF base = f.rect.topRight() + QPointF(-22, 44);
   p.setPen(QPen(kInk, 1.2));
   p.setBrush(kInk);
-  p.drawPolygon(QPolygonF() << base + QPointF(0, -30) << base + QPointF(8, 0)
-                            << base + QPointF(0, -6) << base + QPointF(-8, 0));
+  p.drawPolygon(QPolygonF() << base + QPointF(0, -26) << base + QPointF(7, 0)
+                            << base + QPointF(0, -6) << base + QPointF(-7, 0));
   p.setBrush(Qt::NoBrush);
-  p.setFont(QFont(p.font().family(), 11, QFont::Bold));
-  p.drawText(QRectF(base + QPointF(-10, -46), QSizeF(20, 16)), Qt::AlignCenter, "N");
+  p.setFont(small_font(p, 10, QFont::Bold));
+  const QRectF label(base + QPointF(-10, -42), QSizeF(20, 15));
+  p.drawText(label, Qt::AlignCenter, "N");
+  texts.push_back(label);
+  return QRectF(base + QPointF(-12, -44), QSizeF(24, 48));
 }
 
-void paint_legend(QPainter& p, const PlanFrame& f, const DiveData& data, const PlanStyle& style) {
-  p.setFont(QFont(p.font().family(), 8));
-  const QFontMetrics m = p.fontMetrics();
-  struct Entry {
-    QString label;
-    int kind;  // 0 line in a colour, 1 dashed truth, 2 ellipse, 3 fix
-    QColor colour;
-  };
-  std::vector<Entry> entries;
+// The legend's entries: an icon kind and a label.
+struct LegendEntry {
+  QString label;
+  int kind;  // 0 line in a colour, 1 dashed truth, 2 ellipse, 3 fix
+  QColor colour;
+};
+
+std::vector<LegendEntry> legend_entries(const DiveData& data, const PlanStyle& style) {
+  std::vector<LegendEntry> entries;
   entries.push_back({QObject::tr("reconstructed track"), 0, kTrack});
   if (data.truth) entries.push_back({QObject::tr("true track (simulator)"), 1, QColor(70, 70, 70)});
   entries.push_back(
@@ -235,14 +293,48 @@ void paint_legend(QPainter& p, const PlanFrame& f, const DiveData& data, const P
   if (data.log && !data.log->fixes.empty() && data.track.origin) {
     entries.push_back({QObject::tr("surface GPS fix"), 3, QColor(255, 214, 0)});
   }
-  double width = 0;
-  for (const auto& e : entries) width = std::max<double>(width, m.horizontalAdvance(e.label));
-  const QRectF box(f.rect.topLeft() + QPointF(8, 8),
-                   QSizeF(width + 40, entries.size() * (m.height() + 3) + 8));
-  p.fillRect(box, QColor(255, 255, 255, 215));
-  double y = box.top() + 4;
-  for (const auto& e : entries) {
-    const QPointF icon(box.left() + 6, y + m.height() / 2.0);
+  return entries;
+}
+
+constexpr double kLegendIcon_px = 24.0;
+constexpr double kLegendGap_px = 14.0;
+constexpr double kLegendRowGap_px = 3.0;
+constexpr double kLegendPadding_px = 4.0;
+
+QFont legend_font(const QFont& base) {
+  return QFont(base.family(), 8);
+}
+
+// Where each entry goes when they flow left to right in rows across `width`.
+std::vector<QRectF> flow_legend(const std::vector<LegendEntry>& entries, const QFont& font,
+                                const QRectF& strip) {
+  const QFontMetricsF m(font);
+  std::vector<QRectF> out;
+  double x = strip.left() + kLegendPadding_px;
+  double y = strip.top() + kLegendPadding_px;
+  for (const LegendEntry& e : entries) {
+    const double width = kLegendIcon_px + 4 + m.horizontalAdvance(e.label);
+    if (x > strip.left() + kLegendPadding_px && x + width > strip.right() - kLegendPadding_px) {
+      x = strip.left() + kLegendPadding_px;
+      y += m.height() + kLegendRowGap_px;
+    }
+    out.emplace_back(x, y, width, m.height());
+    x += width + kLegendGap_px;
+  }
+  return out;
+}
+
+void paint_legend(QPainter& p, const QRectF& strip, const DiveData& data, const PlanStyle& style,
+                  std::vector<QRectF>& texts) {
+  p.fillRect(strip, QColor(255, 255, 255));
+  const std::vector<LegendEntry> entries = legend_entries(data, style);
+  const QFont font = legend_font(p.font());
+  const std::vector<QRectF> boxes = flow_legend(entries, font, strip);
+  p.setFont(font);
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const LegendEntry& e = entries[k];
+    const QRectF& box = boxes[k];
+    const QPointF icon(box.left() + 2, box.center().y());
     switch (e.kind) {
       case 0:
         p.setPen(QPen(e.colour, 2.5));
@@ -266,8 +358,23 @@ void paint_legend(QPainter& p, const PlanFrame& f, const DiveData& data, const P
         p.setBrush(Qt::NoBrush);
     }
     p.setPen(kInk);
-    p.drawText(QPointF(box.left() + 32, y + m.ascent()), e.label);
-    y += m.height() + 3;
+    const QRectF label(box.left() + kLegendIcon_px + 4, box.top(), box.width() - kLegendIcon_px - 4,
+                       box.height());
+    p.drawText(label, Qt::AlignLeft | Qt::AlignVCenter, e.label);
+    texts.push_back(label);
+  }
+  p.setPen(QPen(kGrid, 1.0));
+  p.drawLine(strip.bottomLeft(), strip.bottomRight());
+}
+
+// Draws each pending label at the first free candidate (left out when none is free).
+void place_labels(QPainter& p, LabelPlacer& placer, const std::vector<PendingLabel>& labels) {
+  for (const PendingLabel& label : labels) {
+    const std::optional<QRectF> box = placer.place(label.candidates);
+    if (!box) continue;
+    p.setFont(label.font);
+    p.setPen(label.colour);
+    p.drawText(*box, Qt::AlignCenter, label.text);
   }
 }
 
@@ -285,73 +392,107 @@ Eigen::Vector2d PlanFrame::to_world(const QPointF& px) const {
           centre_en_m.y() - (px.y() - middle.y()) * metres_per_px};
 }
 
-PlanFrame fit_plan_frame(const DiveData& data, const QRectF& rect) {
+PlanLayout plan_layout(const QRectF& rect, const DiveData& data, const PlanStyle& style,
+                       const QFont& font) {
+  const std::vector<LegendEntry> entries = legend_entries(data, style);
+  const QRectF strip(rect.topLeft(), QSizeF(rect.width(), 1000.0));
+  const std::vector<QRectF> boxes = flow_legend(entries, legend_font(font), strip);
+  const double height = data.track.size() == 0 || boxes.empty()
+                            ? 0.0
+                            : boxes.back().bottom() - rect.top() + kLegendPadding_px;
+  PlanLayout layout;
+  layout.legend = QRectF(rect.topLeft(), QSizeF(rect.width(), height));
+  layout.map = QRectF(rect.left(), rect.top() + height, rect.width(), rect.height() - height);
+  return layout;
+}
+
+PlanFrame fit_plan_frame(const PlanExtent& extent, const QRectF& map) {
   PlanFrame frame;
-  frame.rect = rect;
-  const Track& track = data.track;
-  if (track.size() == 0 || rect.width() < 2 || rect.height() < 2) return frame;
-  Eigen::Vector2d low = en_of(track, 0);
-  Eigen::Vector2d high = low;
-  double largest_ellipse_m = 0.0;
-  for (std::size_t i = 0; i < track.size(); ++i) {
-    low = low.cwiseMin(en_of(track, i));
-    high = high.cwiseMax(en_of(track, i));
-  }
-  // Ellipses at the ends are usually the largest; sample a few hundred to bound them.
-  for (std::size_t i = 0; i < track.size(); i += std::max<std::size_t>(1, track.size() / 400)) {
-    largest_ellipse_m = std::max(largest_ellipse_m, ellipse_95(track.cov_en_m2[i]).semi_major_m);
-  }
-  largest_ellipse_m = std::max(largest_ellipse_m, ellipse_95(track.cov_en_m2.back()).semi_major_m);
-  const Eigen::Vector2d margin = Eigen::Vector2d::Constant(largest_ellipse_m);
-  low -= margin;
-  high += margin;
+  frame.rect = map;
+  if (map.width() < 2 || map.height() < 2) return frame;
+  // The ellipses far from a fix can be much larger than the track: the fit is for the track, with
+  // room for its ellipses up to a quarter of its size (a zoom out shows the rest).
+  const double track_span_m = (extent.high_en_m - extent.low_en_m).maxCoeff();
+  const Eigen::Vector2d margin =
+      Eigen::Vector2d::Constant(std::min(extent.largest_ellipse_m, 0.25 * track_span_m));
+  const Eigen::Vector2d low = extent.low_en_m - margin;
+  const Eigen::Vector2d high = extent.high_en_m + margin;
   const Eigen::Vector2d span = (high - low).cwiseMax(Eigen::Vector2d::Constant(1.0));
   frame.centre_en_m = (low + high) / 2.0;
-  frame.metres_per_px = 1.1 * std::max(span.x() / rect.width(), span.y() / rect.height());
+  // A few pixels clear of the edges: room for the entry and exit marks.
+  constexpr double kEdge_px = 14.0;
+  frame.metres_per_px = std::max(span.x() / std::max(map.width() - 2 * kEdge_px, 1.0),
+                                 span.y() / std::max(map.height() - 2 * kEdge_px, 1.0));
   return frame;
 }
 
-void paint_plan(QPainter& p, const PlanFrame& f, const DiveData& data, const PlanStyle& style,
-                double cursor_t_s) {
+std::vector<QRectF> paint_plan(QPainter& p, const PlanLayout& layout, const PlanFrame& f,
+                               const DiveData& data, const PlanStyle& style, double cursor_t_s) {
+  std::vector<QRectF> texts;
   p.save();
-  p.setClipRect(f.rect);
   p.setRenderHint(QPainter::Antialiasing, true);
-  p.fillRect(f.rect, QColor(246, 250, 253));
   const Track& track = data.track;
   if (track.size() == 0) {
+    p.fillRect(layout.legend.united(f.rect), QColor(246, 250, 253));
     p.setPen(kInk);
     p.drawText(f.rect, Qt::AlignCenter, QObject::tr("No dive loaded."));
     p.restore();
-    return;
+    return texts;
   }
+  paint_legend(p, layout.legend, data, style, texts);
+  p.setClipRect(f.rect);
+  p.fillRect(f.rect, QColor(246, 250, 253));
+  std::vector<PendingLabel> grid_labels;
   const bool lat_lon = style.lat_lon_grid && track.origin.has_value();
   if (lat_lon) {
-    paint_lat_lon_grid(p, f, *track.origin);
+    paint_lat_lon_grid(p, f, *track.origin, grid_labels);
   } else {
-    paint_metre_grid(p, f);
+    paint_metre_grid(p, f, grid_labels);
   }
   paint_ellipses(p, f, track, style.ellipse_spacing_s);
   // One colour for the track: motion modes alternate every few seconds, far below a pixel at
   // this scale, and blended colours would read as a mode of their own (the 3-D view and the
   // depth profile show the modes).
-  if (data.truth)
-    paint_path(p, f, *data.truth, QPen(QColor(70, 70, 70, 200), 1.3, Qt::DashLine), 1.0);
-  paint_path(p, f, track, QPen(kTrack, 2.2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), 0.5);
-  paint_fixes(p, f, data);
-  paint_marker(p, f.to_screen(en_of(track, 0)), entry_colour(), QObject::tr("Entry"));
-  paint_marker(p, f.to_screen(en_of(track, track.size() - 1)), exit_colour(), QObject::tr("Exit"));
+  QPolygonF drawn;
+  if (data.truth) {
+    drawn = paint_path(p, f, *data.truth, QPen(QColor(70, 70, 70, 200), 1.3, Qt::DashLine), 1.0);
+  }
+  drawn << paint_path(p, f, track, QPen(kTrack, 2.2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin),
+                      0.5);
+  std::vector<PendingLabel> mark_labels;
+  paint_fixes(p, f, data, mark_labels);
+  paint_marker(p, f.to_screen(en_of(track, 0)), entry_colour(), QObject::tr("Entry"), mark_labels);
+  paint_marker(p, f.to_screen(en_of(track, track.size() - 1)), exit_colour(), QObject::tr("Exit"),
+               mark_labels);
   paint_cursor(p, f, track, cursor_t_s);
-  paint_scale_bar(p, f);
-  paint_north_arrow(p, f);
-  paint_legend(p, f, data, style);
+
+  LabelPlacer placer(f.rect);
+  placer.reserve(paint_scale_bar(p, f, texts));
+  placer.reserve(paint_north_arrow(p, f, texts));
   if (style.lat_lon_grid && !track.origin) {
     p.setPen(QColor(160, 40, 30));
-    p.setFont(QFont(p.font().family(), 9));
-    p.drawText(f.rect.adjusted(8, 8, -8, -40), Qt::AlignBottom | Qt::AlignRight | Qt::TextWordWrap,
+    p.setFont(small_font(p, 9));
+    const QRectF area = f.rect.adjusted(8, 8, -40, -44);
+    const QRectF box = p.boundingRect(area, Qt::AlignBottom | Qt::AlignRight | Qt::TextWordWrap,
+                                      QObject::tr("No GPS fix in this log: latitude/longitude "
+                                                  "unknown, grid in metres from the entry point."));
+    p.drawText(box, Qt::AlignBottom | Qt::AlignRight | Qt::TextWordWrap,
                QObject::tr("No GPS fix in this log: latitude/longitude unknown, grid in metres "
                            "from the entry point."));
+    placer.reserve(box);
+    texts.push_back(box);
+  }
+  const std::size_t reserved = placer.placed().size();
+  // Marks' labels first (they must show), keeping off the track; grid labels where room is left.
+  placer.avoid_points(std::vector<QPointF>(drawn.begin(), drawn.end()));
+  place_labels(p, placer, mark_labels);
+  placer.avoid_points({});
+  place_labels(p, placer, grid_labels);
+  for (std::size_t k = reserved; k < placer.placed().size(); ++k) {
+    texts.push_back(placer.placed()[k]);
   }
   p.restore();
+  return texts;
 }
 
 std::optional<std::size_t> nearest_plan_sample(const DiveData& data, const PlanFrame& frame,

@@ -1,18 +1,22 @@
 #pragma once
 // The plan view's picture, independent of any widget (the window and `divenav render` paint the
-// same thing): north up, the track coloured by motion mode, 95% error ellipses along it at a
-// chosen spacing, surface GPS fixes, entry and exit, the cursor with its heading and ellipse, a
-// metres or latitude/longitude grid, a scale bar and a north arrow.
+// same thing): north up, the track, 95% error ellipses along it at a chosen spacing, surface GPS
+// fixes, entry and exit, the cursor with its heading and ellipse, a metres or latitude/longitude
+// grid, a scale bar and a north arrow. The legend has its own strip above the map (it never
+// covers the track) and every label is placed where it covers no other (label_placer.hpp).
 #include <Eigen/Core>
+#include <QFont>
 #include <QPointF>
 #include <QRectF>
 #include <optional>
+#include <vector>
 
 class QPainter;
 
 namespace divenav::ui {
 
 struct DiveData;
+struct PlanExtent;
 
 struct PlanStyle {
   double ellipse_spacing_s = 60.0;  // one 95% ellipse every this many seconds of the dive
@@ -29,11 +33,22 @@ struct PlanFrame {
   [[nodiscard]] Eigen::Vector2d to_world(const QPointF& px) const;
 };
 
-// A frame that shows the whole track and its largest ellipses, with a margin.
-[[nodiscard]] PlanFrame fit_plan_frame(const DiveData& data, const QRectF& rect);
+// The picture's parts: the legend strip along the top and the map below it.
+struct PlanLayout {
+  QRectF legend;
+  QRectF map;
+};
+[[nodiscard]] PlanLayout plan_layout(const QRectF& rect, const DiveData& data,
+                                     const PlanStyle& style, const QFont& font);
 
-void paint_plan(QPainter& painter, const PlanFrame& frame, const DiveData& data,
-                const PlanStyle& style, double cursor_t_s);
+// A frame that shows the whole track and its largest ellipse in `map`, with a few pixels of
+// margin.
+[[nodiscard]] PlanFrame fit_plan_frame(const PlanExtent& extent, const QRectF& map);
+
+// Paints the legend in `layout.legend` and the map through `frame` (its rect: the map area).
+// Returns the box of every text drawn (none overlap), for tests.
+std::vector<QRectF> paint_plan(QPainter& painter, const PlanLayout& layout, const PlanFrame& frame,
+                               const DiveData& data, const PlanStyle& style, double cursor_t_s);
 
 // The sample drawn nearest to a pixel, within `radius_px`.
 [[nodiscard]] std::optional<std::size_t> nearest_plan_sample(const DiveData& data,

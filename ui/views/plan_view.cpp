@@ -36,13 +36,18 @@ void PlanCanvas::set_style(const PlanStyle& style) {
   update();
 }
 
+PlanLayout PlanCanvas::layout() const {
+  return plan_layout(QRectF(rect()), *document_->data(), style_, font());
+}
+
 PlanFrame PlanCanvas::frame() const {
+  const QRectF map = layout().map;
   if (zoomed_) {
     PlanFrame f = *zoomed_;
-    f.rect = QRectF(rect());
+    f.rect = map;
     return f;
   }
-  return fit_plan_frame(*document_->data(), QRectF(rect()));
+  return fit_plan_frame(document_->views()->plan, map);
 }
 
 void PlanCanvas::fit() {
@@ -52,7 +57,8 @@ void PlanCanvas::fit() {
 
 void PlanCanvas::paintEvent(QPaintEvent*) {
   QPainter painter(this);
-  paint_plan(painter, frame(), *document_->data(), style_, cursor_->time_s());
+  text_boxes_ =
+      paint_plan(painter, layout(), frame(), *document_->data(), style_, cursor_->time_s());
 }
 
 void PlanCanvas::resizeEvent(QResizeEvent*) {

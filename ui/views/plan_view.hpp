@@ -4,6 +4,7 @@
 // fits the whole dive again.
 #include <QWidget>
 #include <optional>
+#include <vector>
 
 #include "views/plan_painter.hpp"
 
@@ -22,7 +23,10 @@ class PlanCanvas : public QWidget {
 
   [[nodiscard]] const PlanStyle& style() const { return style_; }
   void set_style(const PlanStyle& style);
+  [[nodiscard]] PlanLayout layout() const;
   [[nodiscard]] PlanFrame frame() const;
+  // Every text box of the last paint (none overlap), for tests.
+  [[nodiscard]] const std::vector<QRectF>& text_boxes() const { return text_boxes_; }
   void fit();
 
  protected:
@@ -41,6 +45,7 @@ class PlanCanvas : public QWidget {
   std::optional<PlanFrame> zoomed_;  // unset: fitted to the dive
   QPointF press_position_;
   bool dragging_ = false;
+  std::vector<QRectF> text_boxes_;
 };
 
 class PlanView : public QWidget {

@@ -5,6 +5,7 @@
 #include <QVBoxLayout>
 
 #include "models/dive_document.hpp"
+#include "models/prepared_views.hpp"
 #include "views/curve_chart_view.hpp"
 
 namespace divenav::ui {
@@ -45,7 +46,7 @@ QString SignalsView::note() const {
 
 void SignalsView::on_document_changed() {
   const DiveData& data = *document_->data();
-  if (!data.log || data.log->size() < 2) {
+  if (!data.log || data.log->size() < 2 || !document_->views()->sensor.t_s) {
     const QString reason =
         data.track.size() == 0
             ? tr("No dive loaded.")
@@ -62,25 +63,23 @@ void SignalsView::on_document_changed() {
   filtered_->show();
   magnitude_->show();
   const SensorLog& log = *data.log;
-  const auto t_s = std::make_shared<const std::vector<double>>(log.t_s);
+  const RawSignals& prepared = document_->views()->sensor;
   std::vector<Curve> raw;
   for (int axis = 0; axis < 3; ++axis) {
     Curve curve;
     curve.name = tr("a%1").arg(kAxisNames[axis]);
     curve.colour = kAxisColours[axis];
     curve.width = 1.0;
-    curve.t_s = t_s;
-    curve.values.resize(log.size());
-    for (std::size_t i = 0; i < log.size(); ++i) curve.values[i] = log.accel_mps2[i][axis];
+    curve.t_s = prepared.t_s;
+    curve.values = prepared.accel_mps2[axis];
     raw.push_back(std::move(curve));
   }
   Curve magnitude;
   magnitude.name = tr("|a| raw");
   magnitude.colour = QColor(150, 150, 150);
   magnitude.width = 1.0;
-  magnitude.t_s = t_s;
-  magnitude.values.resize(log.size());
-  for (std::size_t i = 0; i < log.size(); ++i) magnitude.values[i] = log.accel_mps2[i].norm();
+  magnitude.t_s = prepared.t_s;
+  magnitude.values = prepared.magnitude_mps2;
   std::vector<Curve> band;
   std::vector<Curve> magnitudes{std::move(magnitude)};
   int axis = 0;
@@ -88,7 +87,8 @@ void SignalsView::on_document_changed() {
     Curve curve;
     curve.name = QString::fromStdString(series.name);
     curve.t_s = series.t_s;
-    curve.values = series.value;
+    // Shared with the DiveData (aliasing its ownership), not copied.
+    curve.values = std::shared_ptr<const std::vector<double>>(document_->data(), &series.value);
     curve.width = 1.2;
     if (series.group == SignalGroup::axes) {
       curve.colour = kAxisColours[axis++ % 3];

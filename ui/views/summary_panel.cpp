@@ -2,6 +2,7 @@
 
 #include <QFormLayout>
 #include <QLabel>
+#include <QScrollArea>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -19,8 +20,20 @@ QString q(const std::string& s) {
 SummaryPanel::SummaryPanel(DiveDocument* document, QWidget* parent)
     : QWidget(parent), document_(document) {
   setAutoFillBackground(true);
-  auto* layout = new QVBoxLayout(this);
-  title_ = new QLabel(this);
+  // The figures scroll when the dock is short, instead of being squeezed over each other.
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName("summary_scroll");
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  outer->addWidget(scroll);
+  content_ = new QWidget(scroll);
+  content_->setObjectName("summary_content");
+  scroll->setWidget(content_);
+  auto* layout = new QVBoxLayout(content_);
+  title_ = new QLabel(content_);
   title_->setWordWrap(true);
   QFont bold = title_->font();
   bold.setBold(true);
@@ -29,13 +42,18 @@ SummaryPanel::SummaryPanel(DiveDocument* document, QWidget* parent)
   layout->addWidget(title_);
   figures_ = new QFormLayout();
   figures_->setLabelAlignment(Qt::AlignLeft);
+  // Values wrap below their label when the dock is narrow, rather than running off its edge.
+  figures_->setRowWrapPolicy(QFormLayout::WrapLongRows);
+  figures_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  figures_->setVerticalSpacing(4);
   layout->addLayout(figures_);
-  warnings_ = new QLabel(this);
+  warnings_ = new QLabel(content_);
   warnings_->setObjectName("summary_warnings");
   warnings_->setWordWrap(true);
   warnings_->setTextFormat(Qt::PlainText);
   warnings_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  layout->addWidget(warnings_, 1);
+  layout->addWidget(warnings_);
+  layout->addStretch(1);
   connect(document_, &DiveDocument::changed, this, &SummaryPanel::on_document_changed);
   on_document_changed();
 }
@@ -51,6 +69,19 @@ QString SummaryPanel::text() const {
   return lines.join('\n');
 }
 
+std::vector<QLabel*> SummaryPanel::labels() const {
+  std::vector<QLabel*> out{title_};
+  for (int row = 0; row < figures_->rowCount(); ++row) {
+    for (const auto role : {QFormLayout::LabelRole, QFormLayout::FieldRole}) {
+      if (QLayoutItem* item = figures_->itemAt(row, role)) {
+        if (auto* label = qobject_cast<QLabel*>(item->widget())) out.push_back(label);
+      }
+    }
+  }
+  out.push_back(warnings_);
+  return out;
+}
+
 void SummaryPanel::on_document_changed() {
   while (figures_->rowCount() > 0) figures_->removeRow(0);
   const DiveData& data = *document_->data();
@@ -62,9 +93,10 @@ void SummaryPanel::on_document_changed() {
   const DiveSummary& s = *data.summary;
   const QString unknown = tr("not available");
   const auto add = [this](const QString& label, const QString& value) {
-    auto* value_label = new QLabel(value, this);
+    auto* value_label = new QLabel(value, content_);
     value_label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    figures_->addRow(new QLabel(label, this), value_label);
+    value_label->setWordWrap(true);
+    figures_->addRow(new QLabel(label, content_), value_label);
   };
   add(tr("Duration:"), q(format_duration(s.duration_s)));
   add(tr("Distance swum:"), q(format_number(s.distance_m, 0)) + tr(" m (horizontal)"));

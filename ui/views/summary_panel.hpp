@@ -2,6 +2,7 @@
 // The figures a diver asks first: duration, distance, maximum depth, kicks, final uncertainty,
 // where the dive ended, what the pipeline estimated (stride, current) and every warning.
 #include <QWidget>
+#include <vector>
 
 class QLabel;
 class QFormLayout;
@@ -16,11 +17,15 @@ class SummaryPanel : public QWidget {
   explicit SummaryPanel(DiveDocument* document, QWidget* parent = nullptr);
   // "Label: value" lines as shown, for tests and the headless render.
   [[nodiscard]] QString text() const;
+  // The labels shown (title, each row's label and value, the warnings), e.g. to check that none
+  // covers another.
+  [[nodiscard]] std::vector<QLabel*> labels() const;
 
  private:
   void on_document_changed();
 
   DiveDocument* document_;
+  QWidget* content_;
   QLabel* title_;
   QFormLayout* figures_;
   QLabel* warnings_;

@@ -1,6 +1,7 @@
 #include "views/time_chart_view.hpp"
 
 #include <QChart>
+#include <QLegend>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QValueAxis>
@@ -40,7 +41,8 @@ TimeChartView::TimeChartView(TimeCursor* cursor, QWidget* parent)
     }
     viewport()->update();
   });
-  setMinimumHeight(160);
+  // Small enough that three stacked charts (the signals view) fit a 1280x800 window's dock.
+  setMinimumHeight(90);
 }
 
 void TimeChartView::set_time_span(double start_s, double end_s) {
@@ -67,18 +69,20 @@ void TimeChartView::change_visible_span(double from_s, double to_s, bool always)
 }
 
 void TimeChartView::apply_time_axis() {
-  time_axis_->setRange((from_s_ - start_s_) / 60.0, (to_s_ - start_s_) / 60.0);
   const double span_min = (to_s_ - from_s_) / 60.0;
   time_axis_->setLabelFormat(span_min < 3.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
-  time_axis_->setTickType(QValueAxis::TicksDynamic);
-  time_axis_->setTickAnchor(0.0);
   // About one label per 90 pixels, whatever the width.
   const double labels = std::clamp(chart()->plotArea().width() / 90.0, 2.0, 12.0);
-  time_axis_->setTickInterval(nice_step(span_min / labels));
+  set_value_axis(time_axis_, (from_s_ - start_s_) / 60.0, (to_s_ - start_s_) / 60.0,
+                 nice_step(span_min / labels));
 }
 
 void TimeChartView::set_unavailable_message(const QString& message) {
   unavailable_ = message;
+  // Nothing to show: no axes either (numbers on an empty plot would be made up).
+  const bool shown = message.isEmpty();
+  for (QAbstractAxis* axis : chart()->axes()) axis->setVisible(shown);
+  chart()->legend()->setVisible(shown);
   viewport()->update();
 }
 
@@ -187,6 +191,21 @@ void TimeChartView::wheelEvent(QWheelEvent* event) {
   const double factor = delta > 0 ? 1.0 / kZoomPerWheelStep : kZoomPerWheelStep;
   set_visible_span(anchor - (anchor - from_s_) * factor, anchor + (to_s_ - anchor) * factor);
   event->accept();
+}
+
+void set_value_axis(QValueAxis* axis, double low, double high, double step) {
+  constexpr double kMostTicks = 24.0;
+  if (!(high > low) || !(step > 0.0)) return;
+  const double old_span = axis->max() - axis->min();
+  // Coarse enough for the old range and the new one while they change over ...
+  const double safe = std::max({step, old_span / kMostTicks, (high - low) / kMostTicks});
+  if (axis->tickType() != QValueAxis::TicksDynamic || axis->tickInterval() < safe) {
+    axis->setTickInterval(safe);
+  }
+  axis->setTickAnchor(0.0);
+  axis->setTickType(QValueAxis::TicksDynamic);
+  axis->setRange(low, high);
+  axis->setTickInterval(std::max(step, (high - low) / kMostTicks));  // ... then the one wanted
 }
 
 void link_time_spans(TimeChartView* a, TimeChartView* b) {

@@ -72,6 +72,13 @@ class TimeChartView : public QChartView {
   double filled_width_px_ = 0.0;
 };
 
+// A value axis from `low` to `high` with a tick every `step` (anchored at 0). Qt Charts lays
+// out the ticks at every range or interval change and makes a text item per tick: a new range
+// set while the old, much smaller interval still holds creates tens of thousands of labels
+// (minutes on the GUI thread). The changes are ordered so that no intermediate state has more
+// than a few dozen ticks.
+void set_value_axis(QValueAxis* axis, double low, double high, double step);
+
 // Zooming or panning either chart does the same to the other (charts of the same dive).
 void link_time_spans(TimeChartView* a, TimeChartView* b);
 

@@ -5,11 +5,13 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include "models/dive_document.hpp"
 #include "models/series_sampling.hpp"
@@ -47,15 +49,16 @@ Track3dView::Track3dView(DiveDocument* document, TimeCursor* cursor, QWidget* pa
                           QString::fromStdString(colouring_name(TrackColouring::uncertainty)));
   controls->addWidget(colouring_box_);
   controls->addSpacing(12);
-  controls->addWidget(new QLabel(tr("Depth exaggeration:"), this));
+  controls->addWidget(new QLabel(tr("Depth drawn"), this));
   exaggeration_box_ = new QDoubleSpinBox(this);
   exaggeration_box_->setObjectName("exaggeration");
   exaggeration_box_->setRange(1.0, 100.0);
   exaggeration_box_->setDecimals(0);
   exaggeration_box_->setPrefix(QStringLiteral("×"));
   exaggeration_box_->setToolTip(
-      tr("Depth is drawn this many times larger than horizontal "
-         "distances; the depth axis still reads true metres."));
+      tr("A dive is usually far wider than it is deep: depth is drawn this many times larger "
+         "than horizontal distances so its profile shows (chosen for each dive). The depth "
+         "ruler still reads true metres; ×1 is true scale."));
   controls->addWidget(exaggeration_box_);
   controls->addSpacing(12);
   auto* reset = new QPushButton(tr("Reset view"), this);
@@ -64,15 +67,13 @@ Track3dView::Track3dView(DiveDocument* document, TimeCursor* cursor, QWidget* pa
   reset->setShortcut(QKeySequence(Qt::Key_R));
   controls->addWidget(reset);
   controls->addStretch(1);
-  auto* hint =
-      new QLabel(tr("drag: rotate · wheel: zoom · shift-drag: pan · click: move cursor"), this);
-  hint->setEnabled(false);
-  controls->addWidget(hint);
   layout->addLayout(controls);
 
   vtk_ = new VtkViewWidget(this);
   vtk_->setObjectName("vtk_view");
-  vtk_->render_window()->AddRenderer(scene_->renderer());
+  // A tooltip, not a label in the controls' row: that row must fit a narrow window.
+  vtk_->setToolTip(tr("drag: rotate · wheel: zoom · shift-drag: pan · click: move the cursor"));
+  scene_->attach(vtk_->render_window());
   layout->addWidget(vtk_, 1);
 
   settle_timer_ = new QTimer(this);
@@ -87,10 +88,12 @@ Track3dView::Track3dView(DiveDocument* document, TimeCursor* cursor, QWidget* pa
       emit settings_changed();
     }
   });
+  geometry_watcher_ = new QFutureWatcher<std::shared_ptr<const TrackGeometry>>(this);
+  connect(geometry_watcher_, &QFutureWatcher<std::shared_ptr<const TrackGeometry>>::finished, this,
+          &Track3dView::on_geometry_built);
   connect(exaggeration_box_, &QDoubleSpinBox::valueChanged, this, [this](double factor) {
-    if (factor == scene_->depth_exaggeration()) return;
-    scene_->set_depth_exaggeration(factor);
-    vtk_->request_render();
+    if (factor == wanted_exaggeration_) return;
+    build_geometry(factor);
     emit settings_changed();
   });
   connect(reset, &QPushButton::clicked, this, &Track3dView::reset_view);
@@ -115,6 +118,41 @@ void Track3dView::set_depth_exaggeration(double factor) {
   exaggeration_box_->setValue(factor);
 }
 
+double Track3dView::depth_exaggeration() const {
+  return wanted_exaggeration_;
+}
+
+bool Track3dView::building_geometry() const {
+  return geometry_watcher_->isRunning();
+}
+
+void Track3dView::build_geometry(double factor) {
+  wanted_exaggeration_ = factor;
+  const auto data = document_->data();
+  const auto current = scene_->geometry();
+  if (data->track.size() == 0) {
+    scene_->set_depth_exaggeration(factor);
+    return;
+  }
+  // A 2-hour track's geometry takes about a second: built beside the GUI thread, shown when
+  // ready (the previous one stays on screen meanwhile).
+  geometry_watcher_->setFuture(QtConcurrent::run([data, current, factor] {
+    return build_track_geometry(data->track, factor, current.get());
+  }));
+}
+
+void Track3dView::on_geometry_built() {
+  auto geometry = geometry_watcher_->result();
+  // Only the newest request counts, and only for the dive still shown.
+  if (!geometry || geometry->exaggeration != wanted_exaggeration_ ||
+      geometry->points.size() != document_->track().size()) {
+    return;
+  }
+  scene_->set_geometry(std::move(geometry));
+  vtk_->request_render();
+  emit geometry_changed();
+}
+
 void Track3dView::reset_view() {
   scene_->reset_camera();
   vtk_->request_render();
@@ -122,14 +160,17 @@ void Track3dView::reset_view() {
 
 void Track3dView::on_document_changed() {
   const auto& data = document_->data();
-  const double suggested = suggested_depth_exaggeration(data->track);
+  // The load job built the geometry (its level of detail is the costly part) at the exaggeration
+  // suggested for this track.
+  std::shared_ptr<const TrackGeometry> geometry = document_->views()->track_3d;
+  wanted_exaggeration_ = geometry->exaggeration;
   {
     const QSignalBlocker block(exaggeration_box_);
-    exaggeration_box_->setValue(suggested);
+    exaggeration_box_->setValue(wanted_exaggeration_);
   }
-  // One geometry build (its level of detail is the costly part), with the new exaggeration.
-  scene_->set_track(std::shared_ptr<const Track>(data, &data->track), suggested);
+  scene_->set_track(std::shared_ptr<const Track>(data, &data->track), std::move(geometry));
   on_cursor_moved(cursor_->time_s());
+  vtk_->request_render();
 }
 
 void Track3dView::on_cursor_moved(double time_s) {

@@ -11,6 +11,8 @@
 class QComboBox;
 class QDoubleSpinBox;
 class QTimer;
+template <typename T>
+class QFutureWatcher;
 
 namespace divenav::ui {
 
@@ -27,7 +29,9 @@ class Track3dView : public QWidget {
   [[nodiscard]] TrackScene& scene() { return *scene_; }
   [[nodiscard]] VtkViewWidget* vtk_widget() const { return vtk_; }
   [[nodiscard]] TrackColouring colouring() const { return scene_->colouring(); }
-  [[nodiscard]] double depth_exaggeration() const { return scene_->depth_exaggeration(); }
+  // The exaggeration asked for (the scene shows it once its geometry is built).
+  [[nodiscard]] double depth_exaggeration() const;
+  [[nodiscard]] bool building_geometry() const;
   void set_colouring(TrackColouring colouring);
   void set_depth_exaggeration(double factor);
 
@@ -37,6 +41,8 @@ class Track3dView : public QWidget {
  signals:
   // Colouring or exaggeration changed (the session remembers them).
   void settings_changed();
+  // A geometry built in the background for a new exaggeration is on screen.
+  void geometry_changed();
 
  private:
   void on_document_changed();
@@ -45,6 +51,8 @@ class Track3dView : public QWidget {
   void end_interaction();
   void settle();
   void on_clicked(int x_px, int y_px);
+  void build_geometry(double factor);
+  void on_geometry_built();
 
   DiveDocument* document_;
   TimeCursor* cursor_;
@@ -53,6 +61,8 @@ class Track3dView : public QWidget {
   QComboBox* colouring_box_ = nullptr;
   QDoubleSpinBox* exaggeration_box_ = nullptr;
   QTimer* settle_timer_ = nullptr;
+  QFutureWatcher<std::shared_ptr<const TrackGeometry>>* geometry_watcher_ = nullptr;
+  double wanted_exaggeration_ = 1.0;
 };
 
 }  // namespace divenav::ui

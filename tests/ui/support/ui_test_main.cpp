@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 #include <QApplication>
+#include <QStandardPaths>
 #include <cstdlib>
 #include <iostream>
 #include <vector>
@@ -36,5 +37,7 @@ int main(int argc, char** argv) {
   divenav::ui::set_default_surface_format();
   QApplication application(argc, argv);
   divenav::ui::set_application_identity();
+  // Settings and the demo cache go to a test folder (~/.qttest), not the user's.
+  QStandardPaths::setTestModeEnabled(true);
   return RUN_ALL_TESTS();
 }
