@@ -1,11 +1,12 @@
 // divenav analyze LOG --out DIR: the seed's signals (ESGI 85 §3, Figures 4-7) as CSV for
 // plotting — band-passed accelerometer axes, magnitude, smoothed magnitude, magnetometer
 // heading — with the motion modes and kick cycles, and the filters' delay and settle time.
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "arguments.hpp"
 #include "calib/device_calibration.hpp"
 #include "calib/device_profile.hpp"
 #include "command_registry.hpp"
@@ -18,6 +19,38 @@
 
 namespace divenav::cli {
 namespace {
+
+struct AnalyzeOptions {
+  std::filesystem::path log;
+  std::filesystem::path out;
+  std::string platform = "diver";
+  std::optional<std::string> profile;
+  bool no_calibration = false;
+  bool causal = false;
+  double declination_deg = 0.0;
+};
+
+void declare(CLI::App& app, AnalyzeOptions& o) {
+  app.add_option("LOG", o.log, "the sensor log to analyse")->required()->type_name("LOG");
+  app.add_option("--out", o.out, "folder for signals.csv, kicks.csv and analysis.json")
+      ->required()
+      ->type_name("DIR");
+  app.add_option("--platform", o.platform, "mode detector settings for this carrier")
+      ->check(CLI::IsMember({"diver", "vehicle", "foot"}));
+  auto* profile = app.add_option("--profile", o.profile,
+                                 "apply this saved device profile (from divenav calibrate) "
+                                 "instead of calibrating from the log")
+                      ->type_name("PROFILE.json");
+  app.add_flag("--no-calibration", o.no_calibration, "analyse the raw readings")->excludes(profile);
+  app.add_flag("--causal", o.causal,
+               "apply the filters forward only, as in real time (default: zero-phase)");
+  app.add_option("--declination", o.declination_deg,
+                 "magnetic declination in degrees, east positive, for heading_deg")
+      ->type_name("DEG");
+  app.footer(
+      "Writes DIR/signals.csv (band-passed axes, magnitude, smoothed magnitude, heading, mode),\n"
+      "DIR/kicks.csv and DIR/analysis.json (filters, delay, settle time, mode durations).");
+}
 
 ModePlatform parse_platform(const std::string& name) {
   if (name == "diver") return ModePlatform::diver;
@@ -125,12 +158,12 @@ nlohmann::json analysis_json(const ModeDetection& d, const ModeFeatures& shown,
 }
 
 // The calibration applied before analysis: a saved profile, this log's own, or none.
-std::vector<std::string> calibrate(SensorLog& log, const Arguments& args) {
-  if (const auto profile = args.value("profile")) {
+std::vector<std::string> calibrate(SensorLog& log, const AnalyzeOptions& o) {
+  if (const auto& profile = o.profile) {
     apply_calibration(log, load_device_profile(*profile));
     return {"applied device profile " + *profile};
   }
-  if (args.flag("no-calibration")) return {"not calibrated (--no-calibration)"};
+  if (o.no_calibration) return {"not calibrated (--no-calibration)"};
   CalibrationSettings settings;
   settings.measure_noise = false;
   const DeviceCalibration calibration = calibrate_device(log, settings);
@@ -140,49 +173,41 @@ std::vector<std::string> calibrate(SensorLog& log, const Arguments& args) {
   return notes;
 }
 
-int run_analyze(const std::vector<std::string>& words) {
-  const Arguments args(words, {"out", "platform", "profile", "declination"},
-                       {"causal", "no-calibration"});
-  if (args.positional().size() != 1) throw std::invalid_argument("expected one LOG file");
-  const auto out = args.value("out");
-  if (!out) throw std::invalid_argument("--out DIR is required");
-  SensorLog log = read_sensor_log(args.positional()[0]);
-  const std::vector<std::string> notes = calibrate(log, args);
-  const ModeSettings settings =
-      mode_settings_for(parse_platform(args.value_or("platform", "diver")));
+int run_analyze(const AnalyzeOptions& o) {
+  SensorLog log = read_sensor_log(o.log);
+  const std::vector<std::string> notes = calibrate(log, o);
+  const ModeSettings settings = mode_settings_for(parse_platform(o.platform));
   const ModeDetection detection = detect_motion_modes(log, settings);
   ModeFeatureSettings shown_settings = settings.features;
-  shown_settings.causal = args.flag("causal");
+  shown_settings.causal = o.causal;
   const ModeFeatures shown =
       shown_settings.causal ? compute_mode_features(log, shown_settings) : detection.features;
   if (shown.size() == 0) {
     throw InputError(log.source, 0, 0, "analyze: too few IMU samples for the seed's filters");
   }
-  const std::filesystem::path dir(*out);
+  const std::filesystem::path& dir = o.out;
   std::filesystem::create_directories(dir);
-  write_file_text(dir / "signals.csv", signals_csv(log, shown, detection.mode_per_frame,
-                                                   args.number_or("declination", 0.0)));
+  write_file_text(dir / "signals.csv",
+                  signals_csv(log, shown, detection.mode_per_frame, o.declination_deg));
   write_file_text(dir / "kicks.csv", kicks_csv(detection.kicks));
   const nlohmann::json summary = analysis_json(detection, shown, notes);
   write_file_text(dir / "analysis.json", summary.dump(2) + "\n");
-  std::cout << "analysed " << log.source << ": " << shown.size() << " frames at " << shown.rate_hz
-            << " Hz, " << detection.kicks.size() << " kick cycles\n"
-            << "band-pass " << summary["band_filter"]["taps"] << " taps, "
-            << summary["band_filter"]["application"].get<std::string>() << ", group delay "
-            << summary["band_filter"]["group_delay_s"] << " s, settle "
-            << summary["band_filter"]["settle_time_s"] << " s (edge rows marked settled=0)\n"
+  const nlohmann::json& band = summary["band_filter"];
+  std::cout << fmt::format("analysed {}: {} frames at {:g} Hz, {} kick cycles\n", log.source,
+                           shown.size(), shown.rate_hz, detection.kicks.size())
+            << fmt::format(
+                   "band-pass {} taps, {}, group delay {:.3f} s, settle {:.3f} s (edge rows "
+                   "marked settled=0)\n",
+                   band["taps"].get<std::size_t>(), band["application"].get<std::string>(),
+                   band["group_delay_s"].get<double>(), band["settle_time_s"].get<double>())
             << "wrote " << (dir / "signals.csv").string() << ", kicks.csv, analysis.json\n";
   return 0;
 }
 
 const CommandRegistration kRegistration{
     "analyze",
-    {"the seed's filtered signals, modes and kick cycles of a log, as CSV for plotting",
-     "divenav analyze LOG --out DIR [--platform diver|vehicle|foot] [--profile PROFILE.json | "
-     "--no-calibration] [--causal] [--declination DEG]\n"
-     "  writes DIR/signals.csv (band-passed axes, magnitude, smoothed magnitude, heading, mode),\n"
-     "  DIR/kicks.csv and DIR/analysis.json (filters, delay, settle time, mode durations)",
-     run_analyze}};
+    make_command("the seed's filtered signals, modes and kick cycles of a log, as CSV for plotting",
+                 declare, run_analyze)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "arguments.hpp"
 #include "attitude/attitude_estimation.hpp"
 #include "attitude_options.hpp"
 #include "command_registry.hpp"
@@ -16,6 +15,18 @@
 
 namespace divenav::cli {
 namespace {
+
+struct AttitudeCommandOptions {
+  std::filesystem::path log;
+  std::optional<std::filesystem::path> out;
+  AttitudeOptions attitude;
+};
+
+void declare(CLI::App& app, AttitudeCommandOptions& o) {
+  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("LOG");
+  app.add_option("--out", o.out, "write DIR/attitude.csv and DIR/headings.csv")->type_name("DIR");
+  declare_attitude_options(app, o.attitude, false);
+}
 
 std::string attitude_csv(const SensorLog& log, const AttitudeEstimate& estimate) {
   std::string out = "t,qw,qx,qy,qz,heading_deg,heading_sigma_deg\n";
@@ -73,16 +84,14 @@ void print_summary(const AttitudeEstimate& estimate) {
     std::printf("warning: %s\n", warning.c_str());
 }
 
-int run_attitude(const std::vector<std::string>& words) {
-  const Arguments args(words, {"method", "out", "declination", "magnetometer-lag-ms"}, {});
-  if (args.positional().size() != 1) throw std::invalid_argument("needs one LOG file");
-  const AttitudeMethod method = attitude_methods_option(args, false).front();
-  const SensorLog log = read_sensor_log(args.positional()[0]);
-  const AttitudeSettings settings = attitude_settings_options(args, log);
+int run_attitude(const AttitudeCommandOptions& o) {
+  const AttitudeMethod method = attitude_methods_option(o.attitude, false).front();
+  const SensorLog log = read_sensor_log(o.log);
+  const AttitudeSettings settings = attitude_settings_options(o.attitude, log);
   const AttitudeEstimate estimate = estimate_attitude(log, method, settings);
   print_summary(estimate);
-  if (const auto out = args.value("out")) {
-    const std::filesystem::path dir(*out);
+  if (o.out) {
+    const std::filesystem::path& dir = *o.out;
     std::filesystem::create_directories(dir);
     write_file_text(dir / "attitude.csv", attitude_csv(log, estimate));
     write_file_text(dir / "headings.csv", headings_csv(compare_headings(log, settings)));
@@ -94,10 +103,8 @@ int run_attitude(const std::vector<std::string>& words) {
 
 const CommandRegistration kRegistration{
     "attitude",
-    {"orientation of every row (and the Kalman-comparison headings with --out)",
-     "divenav attitude LOG [--method NAME|best] [--out DIR] [--declination DEG] "
-     "[--magnetometer-lag-ms MS]",
-     run_attitude}};
+    make_command("orientation of every row (and the Kalman-comparison headings with --out)",
+                 declare, run_attitude)};
 
 }  // namespace
 }  // namespace divenav::cli

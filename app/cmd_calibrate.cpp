@@ -2,11 +2,12 @@
 // (gyro bias at rest, accelerometer from rest orientations, magnetometer from the surface
 // figure-eight, noise from a static stretch) and saves them as a reusable device profile.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <string>
 
-#include "arguments.hpp"
 #include "calib/device_calibration.hpp"
 #include "calib/device_profile.hpp"
 #include "command_registry.hpp"
@@ -15,6 +16,40 @@
 
 namespace divenav::cli {
 namespace {
+
+struct CalibrateOptions {
+  std::filesystem::path log;
+  std::optional<std::string> out;
+  std::optional<std::string> profile;
+  double field_uT = 0.0;
+  double from_s = -std::numeric_limits<double>::infinity();
+  double to_s = std::numeric_limits<double>::infinity();
+  double min_static_s = NoiseSettings{}.min_static_s;
+};
+
+void declare(CLI::App& app, CalibrateOptions& o) {
+  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("LOG");
+  app.add_option("--out", o.out, "save the device profile here")->type_name("PROFILE.json");
+  app.add_option("--profile", o.profile,
+                 "fill what this log cannot give from an earlier profile of the device")
+      ->type_name("OLD.json");
+  app.add_option(
+         "--field-uT", o.field_uT,
+         "local geomagnetic intensity in microtesla (e.g. from WMM) to scale the soft iron; "
+         "0 = unknown")
+      ->type_name("UT");
+  app.add_option("--from", o.from_s,
+                 "start of the magnetometer calibration motion in seconds (default: before the "
+                 "descent)")
+      ->type_name("S")
+      ->default_str("");
+  app.add_option("--to", o.to_s, "end of the magnetometer calibration motion in seconds")
+      ->type_name("S")
+      ->default_str("");
+  app.add_option("--min-static", o.min_static_s,
+                 "shortest static stretch for the noise figures, in seconds")
+      ->type_name("S");
+}
 
 std::string vector_text(const Eigen::Vector3d& v, const char* format) {
   char text[128];
@@ -52,23 +87,20 @@ void print_report(const DeviceCalibration& c) {
   for (const std::string& note : r.notes) std::cout << "note: " << note << "\n";
 }
 
-int run_calibrate(const std::vector<std::string>& words) {
-  const Arguments args(words, {"out", "profile", "field-uT", "from", "to", "min-static"}, {});
-  if (args.positional().size() != 1) throw std::invalid_argument("expected one LOG file");
-  const SensorLog log = read_sensor_log(args.positional()[0]);
+int run_calibrate(const CalibrateOptions& o) {
+  const SensorLog log = read_sensor_log(o.log);
   CalibrationSettings settings;
-  settings.mag.field_strength_uT = args.number_or("field-uT", 0.0);
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  settings.mag.t_begin_s = args.number_or("from", -kInfinity);
-  settings.mag.t_end_s = args.number_or("to", kInfinity);
-  settings.noise.min_static_s = args.number_or("min-static", settings.noise.min_static_s);
+  settings.mag.field_strength_uT = o.field_uT;
+  settings.mag.t_begin_s = o.from_s;
+  settings.mag.t_end_s = o.to_s;
+  settings.noise.min_static_s = o.min_static_s;
   DeviceCalibration calibration = calibrate_device(log, settings);
-  if (const auto profile = args.value("profile")) {
+  if (const auto& profile = o.profile) {
     calibration = merge_calibrations(calibration, load_device_profile(*profile));
     std::cout << "gaps filled from " << *profile << "\n";
   }
   print_report(calibration);
-  if (const auto out = args.value("out")) {
+  if (const auto& out = o.out) {
     save_device_profile(*out, calibration);
     std::cout << "wrote " << *out << "\n";
   }
@@ -77,14 +109,9 @@ int run_calibrate(const std::vector<std::string>& words) {
 
 const CommandRegistration kRegistration{
     "calibrate",
-    {"estimate gyro/accel/mag errors and noise of a device from a log; save a device profile",
-     "divenav calibrate LOG [--out PROFILE.json] [--profile OLD.json] [--field-uT F] "
-     "[--from S --to S] [--min-static S]\n"
-     "  --field-uT   local geomagnetic intensity (e.g. from WMM) to scale the soft iron\n"
-     "  --from/--to  the magnetometer calibration motion (default: before the descent)\n"
-     "  --profile    fill what this log cannot give from an earlier profile of the device\n"
-     "  --min-static shortest static stretch for the noise figures (default 30 s)",
-     run_calibrate}};
+    make_command("estimate gyro/accel/mag errors and noise of a device from a log; save a device "
+                 "profile",
+                 declare, run_calibrate)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <vector>
 
-#include "arguments.hpp"
 #include "calib/device_calibration.hpp"
 #include "command_registry.hpp"
 #include "seed_range.hpp"
+#include "sim/sensor_grade.hpp"
 #include "sim/simulator.hpp"
 
 namespace divenav::cli {
@@ -91,24 +92,44 @@ int static_benchmark(SimulationSettings settings, const SeedRange& seeds) {
   return 0;
 }
 
-int run_calibration_benchmark(const std::vector<std::string>& words) {
-  const Arguments args(
-      words, {"scenario", "grade", "seeds", "duration", "max-hard-sigma", "max-soft-sigma"},
-      {"verbose"});
-  if (!args.positional().empty()) {
-    throw std::invalid_argument("unexpected argument '" + args.positional()[0] + "'");
-  }
-  SimulationSettings settings;
-  settings.scenario.name = args.value_or("scenario", "dive");
-  settings.grade = args.value_or("grade", "mems-good");
-  settings.scenario.duration_s =
-      args.number_or("duration", settings.scenario.name == "dive" ? 420.0 : 0.0);
-  const SeedRange seeds = parse_seed_range(args.value_or("seeds", "101-120"));
+struct CalibrationBenchmarkOptions {
+  std::string scenario = "dive";
+  std::string grade = "mems-good";
+  std::string seeds = "101-120";
+  std::optional<double> duration_s;
   MagCalibrationSettings mag;
-  mag.max_hard_iron_sigma_uT = args.number_or("max-hard-sigma", mag.max_hard_iron_sigma_uT);
-  mag.max_soft_iron_sigma = args.number_or("max-soft-sigma", mag.max_soft_iron_sigma);
+  bool verbose = false;
+};
+
+void declare(CLI::App& app, CalibrationBenchmarkOptions& o) {
+  app.add_option("--scenario", o.scenario,
+                 "dive scores the calibration, static the Allan noise figures")
+      ->check(CLI::IsMember({"dive", "static"}));
+  app.add_option("--grade", o.grade, "simulated sensor grade")
+      ->check(CLI::IsMember(sensor_grade_names()));
+  app.add_option("--seeds", o.seeds, "simulation seeds, FIRST-LAST or one seed")
+      ->type_name("FIRST-LAST");
+  app.add_option("--duration", o.duration_s,
+                 "simulated seconds (default: 420 for dive, the scenario's own for static)")
+      ->type_name("S");
+  app.add_option("--max-hard-sigma", o.mag.max_hard_iron_sigma_uT,
+                 "refuse a magnetometer fit whose hard-iron 1-sigma exceeds this, in microtesla")
+      ->type_name("UT");
+  app.add_option("--max-soft-sigma", o.mag.max_soft_iron_sigma,
+                 "refuse a magnetometer fit whose soft-iron 1-sigma exceeds this fraction")
+      ->type_name("FRACTION");
+  app.add_flag("--verbose", o.verbose, "one line per seed");
+}
+
+int run_calibration_benchmark(const CalibrationBenchmarkOptions& o) {
+  SimulationSettings settings;
+  settings.scenario.name = o.scenario;
+  settings.grade = o.grade;
+  settings.scenario.duration_s = o.duration_s.value_or(o.scenario == "dive" ? 420.0 : 0.0);
+  const SeedRange seeds = parse_seed_range(o.seeds);
+  const MagCalibrationSettings& mag = o.mag;
   if (settings.scenario.name == "dive") {
-    return dive_benchmark(settings, seeds, mag, args.flag("verbose"));
+    return dive_benchmark(settings, seeds, mag, o.verbose);
   }
   if (settings.scenario.name == "static") return static_benchmark(settings, seeds);
   throw std::invalid_argument("--scenario must be dive (calibration) or static (noise)");
@@ -116,11 +137,9 @@ int run_calibration_benchmark(const std::vector<std::string>& words) {
 
 const CommandRegistration kRegistration{
     "calibration-benchmark",
-    {"score calibration (dive) or noise figures (static) on simulated logs against their truth",
-     "divenav calibration-benchmark [--scenario dive|static] [--grade phone|mems-good] "
-     "[--seeds FIRST-LAST] [--duration S] [--max-hard-sigma UT] [--max-soft-sigma FRACTION] "
-     "[--verbose]",
-     run_calibration_benchmark}};
+    make_command("score calibration (dive) or noise figures (static) on simulated logs against "
+                 "their truth",
+                 declare, run_calibration_benchmark)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -1,8 +1,8 @@
 // divenav compare: error of a reconstructed track against simulator truth.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
-#include "arguments.hpp"
 #include "command_registry.hpp"
 #include "eval/track_error.hpp"
 #include "track/track_io.hpp"
@@ -10,12 +10,24 @@
 namespace divenav::cli {
 namespace {
 
-int run_compare(const std::vector<std::string>& words) {
-  const Arguments args(words, {"from"}, {});
-  if (args.positional().size() != 2) throw std::invalid_argument("give TRACK and TRUTH");
-  const Track estimate = read_track_csv(args.positional()[0]);
-  const TruthTrack truth = read_truth_csv(args.positional()[1]);
-  const TrackError e = compare_tracks(estimate, truth.track, args.number_or("from", 0.0));
+struct CompareOptions {
+  std::filesystem::path track;
+  std::filesystem::path truth;
+  double from_s = 0.0;
+};
+
+void declare(CLI::App& app, CompareOptions& o) {
+  app.add_option("TRACK", o.track, "the reconstructed track.csv")
+      ->required()
+      ->type_name("TRACK.csv");
+  app.add_option("TRUTH", o.truth, "the simulator's truth.csv")->required()->type_name("TRUTH.csv");
+  app.add_option("--from", o.from_s, "score rows from this time on, in seconds")->type_name("S");
+}
+
+int run_compare(const CompareOptions& o) {
+  const Track estimate = read_track_csv(o.track);
+  const TruthTrack truth = read_truth_csv(o.truth);
+  const TrackError e = compare_tracks(estimate, truth.track, o.from_s);
   std::printf(
       "rows %zu\ntruth_distance_m %.2f\nrms_horizontal_m %.3f\nfinal_horizontal_m %.3f\n"
       "max_horizontal_m %.3f\nrms_percent %.3f\nfinal_percent %.3f\ncoverage_95 %.4f\n"
@@ -27,9 +39,7 @@ int run_compare(const std::vector<std::string>& words) {
 }
 
 const CommandRegistration kRegistration{
-    "compare",
-    {"error of a track against simulator truth", "divenav compare TRACK.csv TRUTH.csv [--from S]",
-     run_compare}};
+    "compare", make_command("error of a track against simulator truth", declare, run_compare)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "arguments.hpp"
 #include "command_registry.hpp"
 #include "geo/earth_model.hpp"
 #include "numeric_csv.hpp"
@@ -33,36 +32,46 @@ struct DriftOptions {
   std::optional<std::filesystem::path> out;
 };
 
-void require(bool condition, const std::string& message) {
-  if (!condition) throw std::invalid_argument(message);
+void declare(CLI::App& app, DriftOptions& o) {
+  app.add_option("--epsilon", o.epsilon,
+                 "accelerometer white-noise density in m/s^2/sqrt(Hz) (seed §4.2)")
+      ->type_name("E")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--duration", o.duration_s, "seconds simulated")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rate-hz", o.rate_hz, "integration rate in Hz")
+      ->type_name("HZ")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--runs", o.runs, "Monte Carlo runs of the drift curves")
+      ->type_name("N")
+      ->check(CLI::Range(2, 100000000));
+  app.add_option("--circle-runs", o.circle_runs, "Monte Carlo runs of the circle experiment")
+      ->type_name("N")
+      ->check(CLI::Range(2, 100000000));
+  app.add_option("--seed", o.seed, "random seed")->type_name("K");
+  app.add_option("--speed", o.speed_mps, "swimming speed of the heading experiment in m/s")
+      ->type_name("V")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--gyro-arw", o.gyro.arw_dps_per_sqrt_hz,
+                 "gyro angle random walk in deg/s/sqrt(Hz)")
+      ->type_name("DPS_RTHZ")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--gyro-bias", o.gyro.bias_sigma_dps, "gyro bias 1-sigma in deg/s")
+      ->type_name("DPS")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--gyro-bias-walk", o.gyro.bias_walk_dps_per_sqrt_s,
+                 "gyro bias random walk in deg/s/sqrt(s)")
+      ->type_name("DPS_RTS")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--out", o.out, "write the CSV curves into this folder")->type_name("DIR");
 }
 
-DriftOptions parse_options(const std::vector<std::string>& words) {
-  const Arguments args(words,
-                       {"epsilon", "duration", "runs", "out", "rate-hz", "seed", "speed",
-                        "gyro-arw", "gyro-bias", "gyro-bias-walk", "circle-runs"},
-                       {});
-  require(args.positional().empty(), "drift takes no positional arguments");
-  DriftOptions o;
-  o.epsilon = args.number_or("epsilon", o.epsilon);
-  o.duration_s = args.number_or("duration", o.duration_s);
-  o.rate_hz = args.number_or("rate-hz", o.rate_hz);
-  o.runs = static_cast<int>(args.integer_or("runs", o.runs));
-  o.circle_runs = static_cast<int>(args.integer_or("circle-runs", o.circle_runs));
-  o.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1));
-  o.speed_mps = args.number_or("speed", o.speed_mps);
-  o.gyro.arw_dps_per_sqrt_hz = args.number_or("gyro-arw", o.gyro.arw_dps_per_sqrt_hz);
-  o.gyro.bias_sigma_dps = args.number_or("gyro-bias", o.gyro.bias_sigma_dps);
-  o.gyro.bias_walk_dps_per_sqrt_s = args.number_or("gyro-bias-walk", 0.0);
-  require(o.epsilon >= 0.0, "--epsilon must be ≥ 0");
-  require(o.duration_s > 0.0 && o.rate_hz > 0.0, "--duration and --rate-hz must be > 0");
-  require(o.duration_s * o.rate_hz >= 120.0, "--duration × --rate-hz must give ≥ 120 samples");
-  require(o.runs >= 2 && o.circle_runs >= 2, "--runs and --circle-runs must be ≥ 2");
-  require(o.speed_mps >= 0.0 && o.gyro.arw_dps_per_sqrt_hz >= 0.0 && o.gyro.bias_sigma_dps >= 0.0 &&
-              o.gyro.bias_walk_dps_per_sqrt_s >= 0.0,
-          "--speed and the gyro figures must be ≥ 0");
-  if (const auto out = args.value("out")) o.out = *out;
-  return o;
+// What single-option checks cannot say.
+void require_enough_samples(const DriftOptions& o) {
+  if (o.duration_s * o.rate_hz < 120.0) {
+    throw std::invalid_argument("--duration × --rate-hz must give ≥ 120 samples");
+  }
 }
 
 // The instants of the printed tables: the seed's 30 min, 1 h, 2 h (and `extra`) up to duration.
@@ -253,8 +262,8 @@ void report_heading(const DriftOptions& o) {
   csv.write(*o.out / "heading_drift.csv");
 }
 
-int run_drift(const std::vector<std::string>& words) {
-  const DriftOptions options = parse_options(words);
+int run_drift(const DriftOptions& options) {
+  require_enough_samples(options);
   if (options.out) std::filesystem::create_directories(*options.out);
   report_accel(options);
   report_schemes(options);
@@ -265,12 +274,8 @@ int run_drift(const std::vector<std::string>& words) {
 }
 
 const CommandRegistration kRegistration{
-    "drift",
-    {"drift theory: closed forms vs Monte Carlo, integration-scheme orders",
-     "divenav drift [--epsilon E] [--duration S] [--runs N] [--out DIR] [--rate-hz R] [--seed K]"
-     " [--speed V] [--gyro-arw DPS_RTHZ] [--gyro-bias DPS] [--gyro-bias-walk DPS_RTS]"
-     " [--circle-runs N]",
-     run_drift}};
+    "drift", make_command("drift theory: closed forms vs Monte Carlo, integration-scheme orders",
+                          declare, run_drift)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -1,7 +1,10 @@
 // divenav evaluate: the dive-accuracy table of docs/benchmarks.md (issue 4).
-#include <iostream>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
-#include "arguments.hpp"
+#include <iostream>
+#include <optional>
+
 #include "command_registry.hpp"
 #include "eval/dive_evaluation.hpp"
 #include "io/file_text.hpp"
@@ -9,38 +12,60 @@
 namespace divenav::cli {
 namespace {
 
-int run_evaluate(const std::vector<std::string>& words) {
-  const Arguments args(words, {"seeds", "first-seed", "duration", "rate", "out", "grades"}, {"quiet"});
+struct EvaluateOptions {
+  long seeds = 20;
+  long first_seed = 1001;  // never the seeds used while developing
+  double duration_s = 2400.0;
+  double rate_hz = 50.0;
+  std::optional<std::string> grades;
+  std::optional<std::string> out;
+  bool quiet = false;
+};
+
+void declare(CLI::App& app, EvaluateOptions& o) {
+  app.add_option("--seeds", o.seeds, "how many simulated dives per grade")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--first-seed", o.first_seed, "seed of the first dive (held out from tuning)")
+      ->type_name("S");
+  app.add_option("--duration", o.duration_s, "seconds per dive")->type_name("S");
+  app.add_option("--rate", o.rate_hz, "sample rate in Hz")->type_name("HZ");
+  app.add_option("--grades", o.grades, "sensor grades, comma-separated")
+      ->type_name("GRADE,...")
+      ->default_str(fmt::format("{}", fmt::join(DiveEvaluationSettings{}.grades, ",")));
+  app.add_option("--out", o.out, "also write the markdown table here")->type_name("FILE");
+  app.add_flag("--quiet", o.quiet, "no progress lines on stderr");
+}
+
+int run_evaluate(const EvaluateOptions& o) {
   DiveEvaluationSettings settings;
-  const long count = args.integer_or("seeds", 20);
-  const long first = args.integer_or("first-seed", 1001);  // never the seeds used while developing
-  for (long s = 0; s < count; ++s) settings.seeds.push_back(static_cast<std::uint64_t>(first + s));
-  settings.duration_s = args.number_or("duration", 2400.0);
-  settings.rate_hz = args.number_or("rate", 50.0);
-  if (const auto grades = args.value("grades")) {
+  for (long s = 0; s < o.seeds; ++s) {
+    settings.seeds.push_back(static_cast<std::uint64_t>(o.first_seed + s));
+  }
+  settings.duration_s = o.duration_s;
+  settings.rate_hz = o.rate_hz;
+  if (const auto& grades = o.grades) {
     settings.grades.clear();
     std::string rest = *grades;
-    for (std::size_t comma; (comma = rest.find(',')) != std::string::npos; rest = rest.substr(comma + 1)) {
+    for (std::size_t comma; (comma = rest.find(',')) != std::string::npos;
+         rest = rest.substr(comma + 1)) {
       settings.grades.push_back(rest.substr(0, comma));
     }
     settings.grades.push_back(rest);
   }
-  const bool quiet = args.flag("quiet");
+  const bool quiet = o.quiet;
   const auto results = evaluate_dives(settings, [quiet](const std::string& line) {
     if (!quiet) std::cerr << "evaluated " << line << "\n";
   });
   const std::string table = format_evaluation_markdown(results);
   std::cout << table;
-  if (const auto out = args.value("out")) write_file_text(*out, table);
+  if (o.out) write_file_text(*o.out, table);
   return 0;
 }
 
 const CommandRegistration kRegistration{
     "evaluate",
-    {"dive-accuracy experiment over many simulated dives",
-     "divenav evaluate [--seeds N] [--first-seed S] [--duration S] [--rate HZ] "
-     "[--grades phone,mems-good] [--out FILE] [--quiet]",
-     run_evaluate}};
+    make_command("dive-accuracy experiment over many simulated dives", declare, run_evaluate)};
 
 }  // namespace
 }  // namespace divenav::cli

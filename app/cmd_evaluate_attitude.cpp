@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "arguments.hpp"
 #include "attitude/attitude_evaluation.hpp"
 #include "attitude_options.hpp"
 #include "calib/navigation_calibration.hpp"
@@ -15,6 +14,30 @@
 
 namespace divenav::cli {
 namespace {
+
+struct EvaluateAttitudeOptions {
+  std::filesystem::path log;
+  std::filesystem::path truth;
+  std::string format = "text";
+  bool no_header = false;
+  bool calibrate = false;
+  AttitudeOptions attitude;
+};
+
+void declare(CLI::App& app, EvaluateAttitudeOptions& o) {
+  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("LOG");
+  app.add_option("TRUTH", o.truth,
+                 "reference orientation (BROAD's optical truth or the simulator's truth.csv)")
+      ->required()
+      ->type_name("TRUTH");
+  declare_attitude_options(app, o.attitude, true);
+  app.add_option("--format", o.format, "table for reading, or CSV rows for scripts")
+      ->check(CLI::IsMember({"text", "csv"}));
+  app.add_flag("--no-header", o.no_header, "CSV rows without the header line");
+  app.add_flag("--calibrate", o.calibrate,
+               "apply the device calibration `divenav process` applies (gyro bias, accelerometer, "
+               "magnetometer hard/soft iron from the log's rests and figure-eight) first");
+}
 
 void print_csv(const std::string& trial, const AttitudeEvaluation& evaluation, bool header) {
   if (header) {
@@ -48,15 +71,10 @@ void print_text(const std::string& trial, const AttitudeEvaluation& evaluation) 
   }
 }
 
-int run_evaluate_attitude(const std::vector<std::string>& words) {
-  const Arguments args(words, {"method", "format", "declination", "magnetometer-lag-ms"},
-                       {"no-header", "calibrate"});
-  if (args.positional().size() != 2) throw std::invalid_argument("needs a LOG and a TRUTH file");
-  const std::string format = args.value_or("format", "text");
-  if (format != "text" && format != "csv") throw std::invalid_argument("--format is text or csv");
-  const std::vector<AttitudeMethod> methods = attitude_methods_option(args, true);
-  SensorLog log = read_sensor_log(args.positional()[0]);
-  if (args.flag("calibrate")) {
+int run_evaluate_attitude(const EvaluateAttitudeOptions& o) {
+  const std::vector<AttitudeMethod> methods = attitude_methods_option(o.attitude, true);
+  SensorLog log = read_sensor_log(o.log);
+  if (o.calibrate) {
     // Score what `divenav process` would estimate: the same device calibration first.
     NavigationCalibration calibration = calibrate_for_navigation(log);
     for (const std::string& note : calibration.calibration.report.notes)
@@ -65,16 +83,16 @@ int run_evaluate_attitude(const std::vector<std::string>& words) {
       std::fprintf(stderr, "calibration: magnetometer hard iron not estimated\n");
     log = std::move(calibration.calibrated);
   }
-  const OrientationTruth truth = read_orientation_truth(args.positional()[1]);
+  const OrientationTruth truth = read_orientation_truth(o.truth);
   const AttitudeEvaluation evaluation =
-      evaluate_attitude(log, truth, methods, attitude_settings_options(args, log));
-  std::string trial = std::filesystem::path(args.positional()[0]).filename().string();
+      evaluate_attitude(log, truth, methods, attitude_settings_options(o.attitude, log));
+  std::string trial = o.log.filename().string();
   for (const char* suffix : {".gz", ".csv"}) {
     if (trial.size() > std::string(suffix).size() && trial.ends_with(suffix))
       trial.resize(trial.size() - std::string(suffix).size());
   }
-  if (format == "csv") {
-    print_csv(trial, evaluation, !args.flag("no-header"));
+  if (o.format == "csv") {
+    print_csv(trial, evaluation, !o.no_header);
   } else {
     print_text(trial, evaluation);
   }
@@ -83,13 +101,8 @@ int run_evaluate_attitude(const std::vector<std::string>& words) {
 
 const CommandRegistration kRegistration{
     "evaluate-attitude",
-    {"score the orientation methods against a reference orientation (BROAD metrics)",
-     "divenav evaluate-attitude LOG TRUTH [--method NAME|best|all] [--format text|csv] "
-     "[--no-header] [--calibrate] "
-     "[--declination DEG] [--magnetometer-lag-ms MS]\n"
-     "  --calibrate  apply the device calibration `divenav process` applies (gyro bias, "
-     "accelerometer, magnetometer hard/soft iron from the log's rests and figure-eight) first",
-     run_evaluate_attitude}};
+    make_command("score the orientation methods against a reference orientation (BROAD metrics)",
+                 declare, run_evaluate_attitude)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "arguments.hpp"
 #include "command_registry.hpp"
 #include "export/track_export.hpp"
 #include "io/file_text.hpp"
@@ -15,6 +14,44 @@
 
 namespace divenav::cli {
 namespace {
+
+struct ExportOptions {
+  std::filesystem::path input;
+  std::filesystem::path out;
+  std::optional<std::string> format;
+  double every_s = 1.0;
+  std::optional<std::string> origin;
+  std::optional<std::string> name;
+  std::string platform = "diver";
+  std::optional<double> declination_deg;
+};
+
+void declare(CLI::App& app, ExportOptions& o) {
+  app.add_option("INPUT", o.input, "a track.csv, or a sensor log (processed first)")
+      ->required()
+      ->type_name("INPUT");
+  app.add_option("--out", o.out, "the file to write")->required()->type_name("FILE");
+  app.add_option("--format", o.format, "output format (default: from FILE's extension)")
+      ->check(CLI::IsMember({"csv", "geojson", "gpx", "kml"}));
+  app.add_option("--every", o.every_s,
+                 "seconds between points of the geographic formats (0 = every sample)")
+      ->type_name("S")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--origin", o.origin,
+                 "latitude and longitude of the entry point in degrees (default: the log's GPS "
+                 "fix)")
+      ->type_name("LAT,LON");
+  app.add_option("--name", o.name, "the track's name in the file (default: INPUT's stem)")
+      ->type_name("TEXT");
+  app.add_option("--platform", o.platform, "what carried the device (when INPUT is a log)")
+      ->check(CLI::IsMember({"diver", "foot", "vehicle"}));
+  app.add_option("--declination", o.declination_deg,
+                 "magnetic declination in degrees, east positive (when INPUT is a log)")
+      ->type_name("DEG");
+  app.footer(
+      "GeoJSON, GPX and KML need the entry point's latitude/longitude: from the log's GPS "
+      "fix, or --origin.");
+}
 
 LatLon parse_origin(const std::string& text) {
   LatLon origin;
@@ -28,53 +65,40 @@ LatLon parse_origin(const std::string& text) {
 
 // A track.csv as it is, or a log processed with the default settings (and --platform,
 // --declination when given).
-Track track_of_input(const std::filesystem::path& input, const Arguments& args) {
+Track track_of_input(const std::filesystem::path& input, const ExportOptions& o) {
   const std::string text = read_file_text(input);
   if (looks_like_track_csv(text)) return parse_track_csv(text, input.string());
   ProcessSettings settings;
-  settings.platform = platform_from_string(args.value_or("platform", "diver"));
-  if (args.value("declination")) settings.declination_deg = args.number_or("declination", 0.0);
+  settings.platform = platform_from_string(o.platform);
+  if (o.declination_deg) settings.declination_deg = *o.declination_deg;
   return process_log(parse_sensor_log(text, input.string()), settings).track;
 }
 
-int run_export(const std::vector<std::string>& words) {
-  const Arguments args(words,
-                       {"format", "out", "every", "origin", "name", "platform", "declination"}, {});
-  if (args.positional().size() != 1) throw std::invalid_argument("give exactly one INPUT");
-  const auto out = args.value("out");
-  if (!out) throw std::invalid_argument("--out FILE is required");
+int run_export(const ExportOptions& o) {
+  const std::filesystem::path& out = o.out;
   std::optional<TrackFormat> format;
-  if (const auto word = args.value("format")) {
+  if (const auto& word = o.format) {
     format = track_format_from_string(*word);
     if (!format)
       throw std::invalid_argument("--format is csv, geojson, gpx or kml, not '" + *word + "'");
   } else {
-    format = track_format_from_path(*out);
+    format = track_format_from_path(out);
     if (!format)
       throw std::invalid_argument("give --format (the file name's extension does not say)");
   }
   TrackExportSettings settings;
-  settings.every_s = args.number_or("every", 1.0);
-  if (settings.every_s < 0.0) throw std::invalid_argument("--every is seconds, 0 or more");
-  if (const auto origin = args.value("origin")) settings.origin = parse_origin(*origin);
-  settings.name =
-      args.value_or("name", std::filesystem::path(args.positional()[0]).stem().string());
-  const Track track = track_of_input(args.positional()[0], args);
-  export_track(*out, track, *format, settings);
+  settings.every_s = o.every_s;
+  if (const auto& origin = o.origin) settings.origin = parse_origin(*origin);
+  settings.name = o.name.value_or(o.input.stem().string());
+  const Track track = track_of_input(o.input, o);
+  export_track(out, track, *format, settings);
   std::cout << "exported a track of " << track.size() << " samples as " << to_string(*format)
-            << " -> " << *out << "\n";
+            << " -> " << out.string() << "\n";
   return 0;
 }
 
 const CommandRegistration kRegistration{
-    "export",
-    {"write a track as csv, GeoJSON, GPX or KML",
-     "divenav export INPUT --out FILE [--format csv|geojson|gpx|kml] [--every S] "
-     "[--origin LAT,LON] [--name TEXT] [--platform diver|foot|vehicle] [--declination DEG]\n"
-     "  INPUT is a track.csv or a sensor log (processed first). --every: seconds between points of "
-     "the geographic formats (default 1, 0 = every sample). GeoJSON/GPX/KML need the entry "
-     "point's latitude/longitude: from the log's GPS fix, or --origin.",
-     run_export}};
+    "export", make_command("write a track as csv, GeoJSON, GPX or KML", declare, run_export)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "arguments.hpp"
 #include "command_registry.hpp"
 #include "io/log_reader.hpp"
 #include "math/rotation.hpp"
@@ -62,36 +62,55 @@ void write_track(const FootTrack& track, const std::filesystem::path& path) {
   csv.write(path);
 }
 
-FootSettings parse_settings(const Arguments& args) {
+struct FootOptions {
+  std::filesystem::path log;
+  std::optional<std::filesystem::path> out;
   FootSettings settings;
-  settings.latitude_deg = args.number_or("lat", settings.latitude_deg);
-  if (!(std::abs(settings.latitude_deg) <= 90.0)) {
-    throw std::invalid_argument("--lat must be in [-90, 90]");
-  }
-  settings.stance.edge_margin_s = args.number_or("margin", settings.stance.edge_margin_s);
-  if (!(settings.stance.edge_margin_s >= 0.0)) throw std::invalid_argument("--margin must be >= 0");
-  const std::string swing = args.value_or("swing-noise", "measured");
-  if (swing != "measured") {
+  std::string swing_noise = "measured";
+  std::string timing{sample_timing_name(FootSettings{}.timing)};
+};
+
+void declare(CLI::App& app, FootOptions& o) {
+  app.add_option("LOG", o.log, "the foot-mounted IMU log")->required()->type_name("LOG");
+  app.add_option("--out", o.out, "write DIR/foot_track.csv")->type_name("DIR");
+  app.add_option("--lat", o.settings.latitude_deg, "latitude in degrees, for normal gravity")
+      ->type_name("DEG")
+      ->check(CLI::Range(-90.0, 90.0));
+  app.add_option("--margin", o.settings.stance.edge_margin_s,
+                 "seconds trimmed from each edge of a stance phase")
+      ->type_name("S")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--swing-noise", o.swing_noise,
+                 "swing-phase acceleration noise: measured, or a density in m/s^2/sqrt(Hz)")
+      ->type_name("measured|DENSITY");
+  app.add_option("--timing", o.timing,
+                 "what a gyro row stands for: the mean over the interval before it, or the "
+                 "instant")
+      ->check(CLI::IsMember({"interval-mean", "instantaneous"}));
+}
+
+FootSettings parse_settings(const FootOptions& o) {
+  FootSettings settings = o.settings;
+  if (o.swing_noise != "measured") {
     settings.measure_swing_noise = false;
-    settings.swing_noise_density_mps2_per_sqrt_hz = args.number_or("swing-noise", 0.0);
-    if (!(settings.swing_noise_density_mps2_per_sqrt_hz >= 0.0)) {
+    double density = -1.0;
+    if (!CLI::detail::lexical_cast(o.swing_noise, density) || !(density >= 0.0)) {
       throw std::invalid_argument("--swing-noise must be 'measured' or a density >= 0");
     }
+    settings.swing_noise_density_mps2_per_sqrt_hz = density;
   }
-  if (const auto timing = args.value("timing")) settings.timing = parse_sample_timing(*timing);
+  settings.timing = parse_sample_timing(o.timing);
   return settings;
 }
 
-int run_foot(const std::vector<std::string>& words) {
-  const Arguments args(words, {"out", "lat", "margin", "swing-noise", "timing"}, {});
-  if (args.positional().size() != 1) throw std::invalid_argument("foot needs one LOG file");
-  const FootSettings settings = parse_settings(args);
-  const SensorLog log = read_sensor_log(args.positional()[0]);
+int run_foot(const FootOptions& o) {
+  const FootSettings settings = parse_settings(o);
+  const SensorLog log = read_sensor_log(o.log);
   const FootTrack track = reconstruct_foot_track(log, settings);
   print_summary(log, track);
-  if (const auto out = args.value("out")) {
+  if (const auto& out = o.out) {
     std::filesystem::create_directories(*out);
-    const auto path = std::filesystem::path(*out) / "foot_track.csv";
+    const auto path = *out / "foot_track.csv";
     write_track(track, path);
     std::printf("track written to %s\n", path.c_str());
   }
@@ -99,11 +118,8 @@ int run_foot(const std::vector<std::string>& words) {
 }
 
 const CommandRegistration kRegistration{
-    "foot",
-    {"foot-mounted walk: ZUPT dead reckoning and loop-closure figures",
-     "divenav foot LOG [--out DIR] [--lat DEG] [--margin S] [--swing-noise measured|DENSITY]"
-     " [--timing interval-mean|instantaneous]",
-     run_foot}};
+    "foot", make_command("foot-mounted walk: ZUPT dead reckoning and loop-closure figures", declare,
+                         run_foot)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
-#include "arguments.hpp"
 #include "command_registry.hpp"
 #include "io/log_reader.hpp"
 #include "signal/noise_report.hpp"
@@ -12,32 +12,40 @@
 namespace divenav::cli {
 namespace {
 
-int run_noise(const std::vector<std::string>& words) {
-  const Arguments args(words, {"out", "min-static"}, {"static"});
-  if (args.positional().size() != 1) throw std::invalid_argument("expected one LOG file");
-  const SensorLog log = read_sensor_log(args.positional()[0]);
+struct NoiseOptions {
+  std::filesystem::path log;
+  std::optional<std::filesystem::path> out;
   NoiseSettings settings;
-  settings.whole_log_static = args.flag("static");
-  settings.min_static_s = args.number_or("min-static", settings.min_static_s);
-  const NoiseFigures noise = measure_noise(log, settings);
+};
+
+void declare(CLI::App& app, NoiseOptions& o) {
+  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("LOG");
+  app.add_option("--out", o.out, "write DIR/allan.csv (curves and fitted lines) and DIR/noise.json")
+      ->type_name("DIR");
+  app.add_flag("--static", o.settings.whole_log_static,
+               "take the whole log as static (default: its longest rest segment)");
+  app.add_option("--min-static", o.settings.min_static_s,
+                 "shortest static stretch accepted, in seconds")
+      ->type_name("S")
+      ->check(CLI::NonNegativeNumber);
+}
+
+int run_noise(const NoiseOptions& o) {
+  const SensorLog log = read_sensor_log(o.log);
+  const NoiseFigures noise = measure_noise(log, o.settings);
   std::cout << format_noise_table(noise);
-  if (const auto out = args.value("out")) {
+  if (const auto& out = o.out) {
     std::filesystem::create_directories(*out);
     write_noise_files(noise, *out);
-    std::cout << "wrote " << (std::filesystem::path(*out) / "allan.csv").string() << " and "
-              << (std::filesystem::path(*out) / "noise.json").string() << "\n";
+    std::cout << "wrote " << (*out / "allan.csv").string() << " and "
+              << (*out / "noise.json").string() << "\n";
   }
   return 0;
 }
 
 const CommandRegistration kRegistration{
     "noise",
-    {"Allan-deviation noise figures of a static stretch of a log",
-     "divenav noise LOG [--out DIR] [--static] [--min-static SECONDS]\n"
-     "  --static       take the whole log as static (default: its longest rest segment)\n"
-     "  --min-static   shortest static stretch accepted (default 30 s)\n"
-     "  --out DIR      write DIR/allan.csv (curves and fitted lines) and DIR/noise.json",
-     run_noise}};
+    make_command("Allan-deviation noise figures of a static stretch of a log", declare, run_noise)};
 
 }  // namespace
 }  // namespace divenav::cli

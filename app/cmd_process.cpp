@@ -3,17 +3,71 @@
 #include <filesystem>
 #include <iostream>
 
-#include "arguments.hpp"
+#include <fmt/format.h>
+
+#include "attitude/attitude_estimation.hpp"
 #include "command_registry.hpp"
 #include "io/file_text.hpp"
 #include "io/log_reader.hpp"
-#include "attitude/attitude_estimation.hpp"
+#include "option_helpers.hpp"
 #include "pipeline/process.hpp"
 #include "track/heading_comparison_io.hpp"
 #include "track/track_io.hpp"
 
 namespace divenav::cli {
 namespace {
+
+struct ProcessOptions {
+  std::filesystem::path log;
+  std::optional<std::string> out;
+  std::string platform = "diver";
+  std::string water = "sea";
+  std::optional<double> surface_pressure_hpa;
+  std::optional<double> declination_deg;
+  std::optional<std::string> stride;
+  std::optional<std::string> current;
+  std::vector<std::string> fixes;
+  std::optional<std::string> attitude;
+  bool headings = false;
+  bool no_smoother = false;
+  bool quiet = false;
+};
+
+void declare(CLI::App& app, ProcessOptions& o) {
+  app.add_option("LOG", o.log, "the sensor log to reconstruct (docs/formats.md)")
+      ->required()
+      ->type_name("LOG");
+  app.add_option("--out", o.out,
+                 "folder for track.csv and summary.json (default: the log's folder)")
+      ->type_name("DIR");
+  app.add_option("--platform", o.platform, "what carried the device")
+      ->check(CLI::IsMember({"diver", "foot", "vehicle"}));
+  app.add_option("--water", o.water, "water density for depth from pressure")
+      ->check(CLI::IsMember({"sea", "fresh"}));
+  app.add_option("--surface-pressure", o.surface_pressure_hpa,
+                 "surface pressure in hPa (default: measured at the surface)")
+      ->type_name("HPA");
+  app.add_option("--declination", o.declination_deg,
+                 "magnetic declination in degrees, east positive (default: headings stay "
+                 "magnetic)")
+      ->type_name("DEG");
+  app.add_option("--stride", o.stride,
+                 "distance per kick (diver) or step (foot) in metres, with its 1-sigma "
+                 "(default 5 % of M)")
+      ->type_name("M[,SIGMA_M]");
+  app.add_option("--current", o.current, "water current east and north in m/s")->type_name("E,N");
+  add_repeated(app, "--fix", o.fixes,
+               "a position fix at T seconds (latitude, longitude in degrees, 1-sigma in metres); "
+               "repeat for several",
+               "T,LAT,LON[,SIGMA_M]");
+  app.add_option("--attitude", o.attitude,
+                 "orientation method: best, " + attitude_method_names() + " (default: best)")
+      ->type_name("METHOD");
+  app.add_flag("--headings", o.headings,
+               "also write headings.csv (every method's heading and sigma)");
+  app.add_flag("--no-smoother", o.no_smoother, "forward filter only (no backward smoothing pass)");
+  app.add_flag("--quiet", o.quiet, "print nothing on success");
+}
 
 SurfaceFix parse_fix(const std::string& text) {
   SurfaceFix fix;
@@ -38,21 +92,19 @@ std::pair<double, double> parse_pair(const std::string& text, const std::string&
   return {a, b};
 }
 
-ProcessSettings settings_from(const Arguments& args) {
+ProcessSettings settings_from(const ProcessOptions& o) {
   ProcessSettings settings;
-  settings.platform = platform_from_string(args.value_or("platform", "diver"));
-  const std::string water = args.value_or("water", "sea");
-  if (water != "sea" && water != "fresh") throw std::invalid_argument("--water is sea or fresh");
-  settings.water = water == "sea" ? Water::sea : Water::fresh;
-  if (args.value("surface-pressure")) settings.surface_pressure_hpa = args.number_or("surface-pressure", 0);
-  if (args.value("declination")) settings.declination_deg = args.number_or("declination", 0);
-  if (const auto stride = args.value("stride")) {
+  settings.platform = platform_from_string(o.platform);
+  settings.water = o.water == "sea" ? Water::sea : Water::fresh;
+  if (o.surface_pressure_hpa) settings.surface_pressure_hpa = *o.surface_pressure_hpa;
+  if (o.declination_deg) settings.declination_deg = *o.declination_deg;
+  if (const auto& stride = o.stride) {
     const auto [value, sigma] = parse_pair(*stride, "stride");
     settings.dead_reckoning.stride_m = value;
     settings.dead_reckoning.stride_sigma_m = sigma > 0.0 ? sigma : 0.05 * value;
     settings.stride_given = true;
   }
-  if (const auto current = args.value("current")) {
+  if (const auto& current = o.current) {
     double east = 0.0;
     double north = 0.0;
     if (std::sscanf(current->c_str(), "%lf,%lf", &east, &north) != 2) {
@@ -62,53 +114,45 @@ ProcessSettings settings_from(const Arguments& args) {
     settings.dead_reckoning.current_sigma_mps = 0.02;
     settings.current_given = true;
   }
-  if (const auto fix = args.value("fix")) settings.extra_fixes.push_back(parse_fix(*fix));
-  settings.dead_reckoning.smooth = !args.flag("no-smoother");
-  if (const auto method = args.value("attitude")) {
+  for (const std::string& fix : o.fixes) settings.extra_fixes.push_back(parse_fix(fix));
+  settings.dead_reckoning.smooth = !o.no_smoother;
+  if (const auto& method = o.attitude) {
     settings.attitude_method = attitude_method_from_string(*method);
     if (!settings.attitude_method) {
-      throw std::invalid_argument("unknown --attitude '" + *method + "' (known: best, " + attitude_method_names() + ")");
+      throw std::invalid_argument(fmt::format("unknown --attitude '{}' (known: best, {})", *method,
+                                              attitude_method_names()));
     }
   }
-  settings.compare_headings = args.flag("headings");
+  settings.compare_headings = o.headings;
   return settings;
 }
 
-int run_process(const std::vector<std::string>& words) {
-  const Arguments args(words,
-                       {"out", "platform", "water", "surface-pressure", "declination", "stride",
-                        "current", "fix", "attitude"},
-                       {"no-smoother", "quiet", "headings"});
-  if (args.positional().size() != 1) throw std::invalid_argument("give exactly one LOG file");
-  const std::filesystem::path log_path = args.positional()[0];
-  const std::filesystem::path out = args.value_or("out", (log_path.parent_path() / "").string());
-  const ProcessSettings settings = settings_from(args);
+int run_process(const ProcessOptions& o) {
+  const std::filesystem::path& log_path = o.log;
+  const std::filesystem::path out = o.out.value_or((log_path.parent_path() / "").string());
+  const ProcessSettings settings = settings_from(o);
   const SensorLog log = read_sensor_log(log_path);
   const ProcessResult result = process_log(log, settings);
   std::filesystem::create_directories(out.empty() ? "." : out);
   write_track_csv(out / "track.csv", result.track);
   write_file_text(out / "summary.json", summary_json(result.summary));
   if (result.headings) write_heading_comparison_csv(out / "headings.csv", *result.headings);
-  if (!args.flag("quiet")) {
+  if (!o.quiet) {
     std::cout << "processed " << log_path.string() << ": " << result.track.size() << " rows, "
-              << result.summary.duration_s << " s, " << result.summary.distance_m << " m, max depth "
-              << (std::isnan(result.summary.max_depth_m) ? std::string("unknown")
-                                                         : std::to_string(result.summary.max_depth_m) + " m")
-              << " -> " << (out / "track.csv").string() << ", "
-              << (out / "summary.json").string() << "\n";
+              << fmt::format("{:.1f} s, {:.1f} m, max depth ", result.summary.duration_s,
+                             result.summary.distance_m)
+              << (std::isnan(result.summary.max_depth_m)
+                      ? std::string("unknown")
+                      : fmt::format("{:.2f} m", result.summary.max_depth_m))
+              << " -> " << (out / "track.csv").string() << ", " << (out / "summary.json").string()
+              << "\n";
     for (const auto& warning : result.summary.warnings) std::cout << "warning: " << warning << "\n";
   }
   return 0;
 }
 
 const CommandRegistration kRegistration{
-    "process",
-    {"reconstruct the track of a log",
-     "divenav process LOG [--out DIR] [--platform diver|foot|vehicle] [--water sea|fresh] "
-     "[--surface-pressure HPA] [--declination DEG] [--stride M[,SIGMA]] [--current E,N] "
-     "[--fix T,LAT,LON[,SIGMA]] [--attitude best|strapdown|complementary|linear-kf|ekf|smoother] "
-     "[--headings] [--no-smoother] [--quiet]",
-     run_process}};
+    "process", make_command("reconstruct the track of a log", declare, run_process)};
 
 }  // namespace
 }  // namespace divenav::cli

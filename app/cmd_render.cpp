@@ -3,9 +3,10 @@
 // benchmark. Only in builds with the window (DIVENAV_BUILD_UI).
 #ifdef DIVENAV_HAS_UI
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <sstream>
 
-#include "arguments.hpp"
 #include "command_registry.hpp"
 #include "headless_render.hpp"
 
@@ -21,22 +22,69 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
-int run_render(const std::vector<std::string>& words) {
-  const Arguments args(words,
-                       {"out", "size", "views", "colour-by", "exaggeration", "ellipse-every",
-                        "grid", "cursor", "platform", "declination", "frames"},
-                       {"benchmark-rotate", "no-lod", "still"});
-  if (args.positional().size() != 1)
-    throw std::invalid_argument("give exactly one INPUT (or demo)");
+struct RenderOptions {
   ui::RenderRequest request;
-  request.input = args.positional()[0];
-  request.benchmark_rotate = args.flag("benchmark-rotate");
+  std::optional<std::filesystem::path> out;
+  std::optional<std::string> size;
+  std::optional<std::string> views;
+  bool no_lod = false;
+};
+
+void declare(CLI::App& app, RenderOptions& o) {
+  ui::RenderRequest& r = o.request;
+  app.add_option("INPUT", r.input, "a log, a track.csv, a session, or `demo`")
+      ->required()
+      ->type_name("INPUT");
+  app.add_option("--out", o.out, "folder for the PNG files (required unless --benchmark-rotate)")
+      ->type_name("DIR");
+  app.add_option("--size", o.size,
+                 "picture size in pixels, 64..8192 each (default 1280x800; 1000x800 for the "
+                 "benchmark)")
+      ->type_name("WxH");
+  app.add_option("--views", o.views,
+                 "comma-separated subset of track3d,plan,depth,heading,signals,summary "
+                 "(default: all)")
+      ->type_name("VIEW,...");
+  app.add_option("--colour-by", r.colouring, "what the track's colour shows")
+      ->check(CLI::IsMember({"mode", "time", "speed", "uncertainty"}));
+  app.add_option("--exaggeration", r.depth_exaggeration,
+                 "vertical exaggeration of the 3-D view, 1 or more (default: the view's own)")
+      ->type_name("X")
+      ->check(CLI::Range(1.0, 1e6));
+  app.add_option("--ellipse-every", r.ellipse_spacing_s,
+                 "seconds between drawn uncertainty ellipses")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--grid", r.plan_grid, "the plan view's grid")
+      ->check(CLI::IsMember({"metres", "latlon"}));
+  app.add_option("--cursor", r.cursor_s,
+                 "cursor time in seconds from the start (default: half-way)")
+      ->type_name("S");
+  app.add_option("--platform", r.platform, "what carried the device (when INPUT is a log)")
+      ->check(CLI::IsMember({"diver", "foot", "vehicle"}));
+  app.add_option("--declination", r.declination_deg,
+                 "magnetic declination in degrees, east positive (when INPUT is a log)")
+      ->type_name("DEG");
+  app.add_flag("--benchmark-rotate", r.benchmark_rotate,
+               "time the 3-D view's rotation instead of writing pictures");
+  app.add_option("--frames", r.benchmark_frames, "frames the benchmark renders")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-lod", o.no_lod, "benchmark without the level-of-detail reduction");
+  app.add_flag("--still", r.still_frames,
+               "benchmark the still picture (what a cursor move redraws), not the drag");
+  app.footer(
+      "The 2-D views need no display; track3d and the benchmark need an X server\n"
+      "(xvfb-run -a -s \"-screen 0 1280x1024x24\").");
+}
+
+int run_render(const RenderOptions& o) {
+  ui::RenderRequest request = o.request;
   if (!request.benchmark_rotate) {
-    const auto out = args.value("out");
-    if (!out) throw std::invalid_argument("--out DIR is required");
-    request.out_dir = *out;
+    if (!o.out) throw std::invalid_argument("--out DIR is required");
+    request.out_dir = *o.out;
   }
-  if (const auto size = args.value("size")) {
+  if (const auto& size = o.size) {
     char x = 0;
     if (std::sscanf(size->c_str(), "%d%c%d", &request.width_px, &x, &request.height_px) != 3 ||
         (x != 'x' && x != 'X') || request.width_px < 64 || request.height_px < 64 ||
@@ -47,45 +95,14 @@ int run_render(const std::vector<std::string>& words) {
     request.width_px = 1000;
     request.height_px = 800;
   }
-  if (const auto views = args.value("views")) request.views = split_list(*views);
-  request.colouring = args.value_or("colour-by", "mode");
-  if (request.colouring != "mode" && request.colouring != "time" && request.colouring != "speed" &&
-      request.colouring != "uncertainty") {
-    throw std::invalid_argument("--colour-by is mode, time, speed or uncertainty");
-  }
-  if (args.value("exaggeration")) {
-    request.depth_exaggeration = args.number_or("exaggeration", 1.0);
-    if (!(*request.depth_exaggeration >= 1.0))
-      throw std::invalid_argument("--exaggeration is 1 or more");
-  }
-  request.ellipse_spacing_s = args.number_or("ellipse-every", 60.0);
-  if (!(request.ellipse_spacing_s > 0.0))
-    throw std::invalid_argument("--ellipse-every is seconds > 0");
-  request.plan_grid = args.value_or("grid", "metres");
-  if (request.plan_grid != "metres" && request.plan_grid != "latlon") {
-    throw std::invalid_argument("--grid is metres or latlon");
-  }
-  if (args.value("cursor")) request.cursor_s = args.number_or("cursor", 0.0);
-  request.platform = args.value_or("platform", "diver");
-  if (args.value("declination")) request.declination_deg = args.number_or("declination", 0.0);
-  request.benchmark_frames = static_cast<int>(args.integer_or("frames", 120));
-  request.level_of_detail = !args.flag("no-lod");
-  request.still_frames = args.flag("still");
+  if (const auto& views = o.views) request.views = split_list(*views);
+  request.level_of_detail = !o.no_lod;
   return ui::render_headless(request);
 }
 
 const CommandRegistration kRegistration{
-    "render",
-    {"write every view as PNG, without a window (or benchmark 3-D rotation)",
-     "divenav render INPUT --out DIR [--size WxH] [--views "
-     "track3d,plan,depth,heading,signals,summary]\n"
-     "       [--colour-by mode|time|speed|uncertainty] [--exaggeration X] [--ellipse-every S]\n"
-     "       [--grid metres|latlon] [--cursor S] [--platform P] [--declination DEG]\n"
-     "       divenav render INPUT --benchmark-rotate [--size 1000x800] [--frames N] [--no-lod | "
-     "--still]\n"
-     "  INPUT: a log, a track.csv, a session, or `demo`. The 2-D views need no display; track3d\n"
-     "  and the benchmark need an X server (xvfb-run -a -s \"-screen 0 1280x1024x24\").",
-     run_render}};
+    "render", make_command("write every view as PNG, without a window (or benchmark 3-D rotation)",
+                           declare, run_render)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -13,6 +13,7 @@ add_dependencies(divenav_tests divenav)
 get_filename_component(DIVENAV_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 target_compile_definitions(divenav_tests PRIVATE
   DIVENAV_EXECUTABLE="$<TARGET_FILE:divenav>"
+  DIVENAV_PROJECT_VERSION="${PROJECT_VERSION}"
   DIVENAV_SHARED_DATA="${DIVENAV_SHARED_DATA}"
   DIVENAV_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
   DIVENAV_HAS_WINDOW=$<BOOL:${DIVENAV_BUILD_UI}>)
