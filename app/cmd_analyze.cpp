@@ -31,7 +31,7 @@ struct AnalyzeOptions {
 };
 
 void declare(CLI::App& app, AnalyzeOptions& o) {
-  app.add_option("LOG", o.log, "the sensor log to analyse")->required()->type_name("LOG");
+  app.add_option("LOG", o.log, "the sensor log to analyse")->required()->type_name("FILE");
   app.add_option("--out", o.out, "folder for signals.csv, kicks.csv and analysis.json")
       ->required()
       ->type_name("DIR");

@@ -23,7 +23,7 @@ struct AttitudeCommandOptions {
 };
 
 void declare(CLI::App& app, AttitudeCommandOptions& o) {
-  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("LOG");
+  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("FILE");
   app.add_option("--out", o.out, "write DIR/attitude.csv and DIR/headings.csv")->type_name("DIR");
   declare_attitude_options(app, o.attitude, false);
 }

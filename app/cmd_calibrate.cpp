@@ -1,6 +1,8 @@
 // divenav calibrate LOG [--out PROFILE.json]: estimates the device's sensor errors from a log
 // (gyro bias at rest, accelerometer from rest orientations, magnetometer from the surface
 // figure-eight, noise from a static stretch) and saves them as a reusable device profile.
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -28,7 +30,7 @@ struct CalibrateOptions {
 };
 
 void declare(CLI::App& app, CalibrateOptions& o) {
-  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("LOG");
+  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("FILE");
   app.add_option("--out", o.out, "save the device profile here")->type_name("PROFILE.json");
   app.add_option("--profile", o.profile,
                  "fill what this log cannot give from an earlier profile of the device")
@@ -60,7 +62,7 @@ std::string vector_text(const Eigen::Vector3d& v, const char* format) {
 void print_report(const DeviceCalibration& c) {
   const CalibrationReport& r = c.report;
   std::cout << "device: " << (c.device.empty() ? "(unnamed)" : c.device) << "\n"
-            << "rest segments: " << r.rest_segments << " (" << r.rest_s << " s)\n";
+            << fmt::format("rest segments: {} ({:.1f} s)\n", r.rest_segments, r.rest_s);
   if (c.estimated.gyro_bias) {
     std::cout << "gyro bias: " << vector_text(c.gyro_bias_radps, "%.6f %.6f %.6f")
               << " rad/s (1-sigma " << vector_text(r.gyro_bias_sigma_radps, "%.1e %.1e %.1e")

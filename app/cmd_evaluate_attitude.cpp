@@ -25,11 +25,11 @@ struct EvaluateAttitudeOptions {
 };
 
 void declare(CLI::App& app, EvaluateAttitudeOptions& o) {
-  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("LOG");
+  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("FILE");
   app.add_option("TRUTH", o.truth,
                  "reference orientation (BROAD's optical truth or the simulator's truth.csv)")
       ->required()
-      ->type_name("TRUTH");
+      ->type_name("FILE");
   declare_attitude_options(app, o.attitude, true);
   app.add_option("--format", o.format, "table for reading, or CSV rows for scripts")
       ->check(CLI::IsMember({"text", "csv"}));

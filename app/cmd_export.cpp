@@ -8,6 +8,7 @@
 #include "export/track_export.hpp"
 #include "io/file_text.hpp"
 #include "io/log_reader.hpp"
+#include "option_helpers.hpp"
 #include "pipeline/process.hpp"
 #include "track/track_detect.hpp"
 #include "track/track_io.hpp"
@@ -29,7 +30,7 @@ struct ExportOptions {
 void declare(CLI::App& app, ExportOptions& o) {
   app.add_option("INPUT", o.input, "a track.csv, or a sensor log (processed first)")
       ->required()
-      ->type_name("INPUT");
+      ->type_name("FILE");
   app.add_option("--out", o.out, "the file to write")->required()->type_name("FILE");
   app.add_option("--format", o.format, "output format (default: from FILE's extension)")
       ->check(CLI::IsMember({"csv", "geojson", "gpx", "kml"}));
@@ -43,11 +44,8 @@ void declare(CLI::App& app, ExportOptions& o) {
       ->type_name("LAT,LON");
   app.add_option("--name", o.name, "the track's name in the file (default: INPUT's stem)")
       ->type_name("TEXT");
-  app.add_option("--platform", o.platform, "what carried the device (when INPUT is a log)")
-      ->check(CLI::IsMember({"diver", "foot", "vehicle"}));
-  app.add_option("--declination", o.declination_deg,
-                 "magnetic declination in degrees, east positive (when INPUT is a log)")
-      ->type_name("DEG");
+  add_platform_option(app, o.platform, "what carried the device (when INPUT is a log)");
+  add_declination_option(app, o.declination_deg, " (when INPUT is a log)");
   app.footer(
       "GeoJSON, GPX and KML need the entry point's latitude/longitude: from the log's GPS "
       "fix, or --origin.");

@@ -71,7 +71,7 @@ struct FootOptions {
 };
 
 void declare(CLI::App& app, FootOptions& o) {
-  app.add_option("LOG", o.log, "the foot-mounted IMU log")->required()->type_name("LOG");
+  app.add_option("LOG", o.log, "the foot-mounted IMU log")->required()->type_name("FILE");
   app.add_option("--out", o.out, "write DIR/foot_track.csv")->type_name("DIR");
   app.add_option("--lat", o.settings.latitude_deg, "latitude in degrees, for normal gravity")
       ->type_name("DEG")

@@ -19,7 +19,7 @@ struct NoiseOptions {
 };
 
 void declare(CLI::App& app, NoiseOptions& o) {
-  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("LOG");
+  app.add_option("LOG", o.log, "the sensor log")->required()->type_name("FILE");
   app.add_option("--out", o.out, "write DIR/allan.csv (curves and fitted lines) and DIR/noise.json")
       ->type_name("DIR");
   app.add_flag("--static", o.settings.whole_log_static,

@@ -36,21 +36,17 @@ struct ProcessOptions {
 void declare(CLI::App& app, ProcessOptions& o) {
   app.add_option("LOG", o.log, "the sensor log to reconstruct (docs/formats.md)")
       ->required()
-      ->type_name("LOG");
+      ->type_name("FILE");
   app.add_option("--out", o.out,
                  "folder for track.csv and summary.json (default: the log's folder)")
       ->type_name("DIR");
-  app.add_option("--platform", o.platform, "what carried the device")
-      ->check(CLI::IsMember({"diver", "foot", "vehicle"}));
+  add_platform_option(app, o.platform, "what carried the device");
   app.add_option("--water", o.water, "water density for depth from pressure")
       ->check(CLI::IsMember({"sea", "fresh"}));
   app.add_option("--surface-pressure", o.surface_pressure_hpa,
                  "surface pressure in hPa (default: measured at the surface)")
       ->type_name("HPA");
-  app.add_option("--declination", o.declination_deg,
-                 "magnetic declination in degrees, east positive (default: headings stay "
-                 "magnetic)")
-      ->type_name("DEG");
+  add_declination_option(app, o.declination_deg);
   app.add_option("--stride", o.stride,
                  "distance per kick (diver) or step (foot) in metres, with its 1-sigma "
                  "(default 5 % of M)")

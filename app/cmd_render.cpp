@@ -9,6 +9,7 @@
 
 #include "command_registry.hpp"
 #include "headless_render.hpp"
+#include "option_helpers.hpp"
 
 namespace divenav::cli {
 namespace {
@@ -34,7 +35,7 @@ void declare(CLI::App& app, RenderOptions& o) {
   ui::RenderRequest& r = o.request;
   app.add_option("INPUT", r.input, "a log, a track.csv, a session, or `demo`")
       ->required()
-      ->type_name("INPUT");
+      ->type_name("FILE");
   app.add_option("--out", o.out, "folder for the PNG files (required unless --benchmark-rotate)")
       ->type_name("DIR");
   app.add_option("--size", o.size,
@@ -60,11 +61,8 @@ void declare(CLI::App& app, RenderOptions& o) {
   app.add_option("--cursor", r.cursor_s,
                  "cursor time in seconds from the start (default: half-way)")
       ->type_name("S");
-  app.add_option("--platform", r.platform, "what carried the device (when INPUT is a log)")
-      ->check(CLI::IsMember({"diver", "foot", "vehicle"}));
-  app.add_option("--declination", r.declination_deg,
-                 "magnetic declination in degrees, east positive (when INPUT is a log)")
-      ->type_name("DEG");
+  add_platform_option(app, r.platform, "what carried the device (when INPUT is a log)");
+  add_declination_option(app, r.declination_deg, " (when INPUT is a log)");
   app.add_flag("--benchmark-rotate", r.benchmark_rotate,
                "time the 3-D view's rotation instead of writing pictures");
   app.add_option("--frames", r.benchmark_frames, "frames the benchmark renders")

@@ -2,13 +2,16 @@
 // every command's help generated from its option declarations.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
+#include "geo/georeference.hpp"
 #include "io/file_text.hpp"
 #include "support/test_paths.hpp"
+#include "track/track_io.hpp"
 
 namespace divenav {
 namespace {
@@ -58,10 +61,20 @@ TEST(CommandLine, RepeatedFixKeepsEveryFix) {
                               &two_fixes),
             0)
       << two_fixes;
-  // With both fixes the pipeline estimates the water current, which needs two.
   EXPECT_EQ(two_fixes.find("fewer than two GPS fixes"), std::string::npos) << two_fixes;
-  const auto summary = nlohmann::json::parse(read_file_text(dir / "two" / "summary.json"));
-  EXPECT_TRUE(summary.contains("current_mps")) << summary.dump(2);
+  // The smoothed track ends on the exit fix only when that second --fix was kept: seed 7 ends
+  // 0.3 m from it with both fixes and about 11 m away (dead-reckoning drift) with the first only.
+  const auto end_error_m = [&](const std::string& run) {
+    const Track track = read_track_csv(dir / run / "track.csv");
+    EXPECT_TRUE(track.origin.has_value());
+    const Georeference frame(track.origin->lat_deg, track.origin->lon_deg);
+    double t_s = 0.0, lat_deg = 0.0, lon_deg = 0.0;
+    EXPECT_EQ(std::sscanf(fixes.back().c_str(), "%lf,%lf,%lf", &t_s, &lat_deg, &lon_deg), 3);
+    const Eigen::Vector3d fix_m = frame.to_enu_m(lat_deg, lon_deg);
+    return (track.position_enu_m.back() - fix_m).head<2>().norm();
+  };
+  EXPECT_LT(end_error_m("two"), 1.5);
+  EXPECT_GT(end_error_m("one"), 5.0);
 }
 
 TEST(CommandLine, AnOptionGivenTwiceThatTakesOneValueIsAnError) {
