@@ -22,6 +22,8 @@ using divenav::cli::kUsageError;
 void print_help() {
   std::cout << "DiveNav — reconstruct a diver's 3-D track from an inertial log.\n\n"
                "usage: divenav [FILE]            open the window (on the demo dive without FILE)\n"
+               "       divenav [FILE] --screenshot PNG [--size WxH]\n"
+               "                                 save the window once every view has drawn\n"
                "       divenav COMMAND [ARGS]    run headless\n"
                "       divenav --version         print the version and the git commit\n\n"
                "commands:\n";
@@ -109,6 +111,9 @@ int main(int argc, char** argv) {
   }
   if (first == "help") return run_help(rest);
   if (divenav::cli::is_command(first)) return divenav::cli::run_command(first, rest);
+#ifdef DIVENAV_HAS_UI
+  if (divenav::ui::is_window_option(first)) return open_window(argc, argv);
+#endif
   std::error_code error;
   if (std::filesystem::exists(first, error)) {
 #ifdef DIVENAV_HAS_UI

@@ -118,6 +118,10 @@ void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
 
 }  // namespace
 
+bool is_window_option(const std::string& word) {
+  return word == "--screenshot" || word == "--size";
+}
+
 int run_main_window(int argc, char** argv) {
   WindowOptions options;
   try {

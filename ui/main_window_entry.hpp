@@ -2,6 +2,8 @@
 // The window's entry point for app/main.cpp. Qt-free on purpose: the executable's other sources
 // never see a Qt or VTK header.
 
+#include <string>
+
 namespace divenav::ui {
 
 // `divenav` opens the window on the demo dive; `divenav FILE` opens a log, a track.csv or a
@@ -10,5 +12,8 @@ namespace divenav::ui {
 // (0 when saved; 1 with the reason when FILE cannot be opened or the PNG written);
 // `--size WxH` sets the window's size. Returns the application's exit code.
 int run_main_window(int argc, char** argv);
+
+// An option of the window's (--screenshot, --size) rather than an unknown one.
+[[nodiscard]] bool is_window_option(const std::string& word);
 
 }  // namespace divenav::ui

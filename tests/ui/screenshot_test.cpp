@@ -55,7 +55,7 @@ TEST(Screenshot, AFileThatCannotBeOpenedGivesTheReasonAndNoPicture) {
       test::run_divenav((dir / "missing.csv").string() + " --screenshot " + png.string(), &output),
       2)
       << output;
-  EXPECT_NE(output.find("neither a command nor a file"), std::string::npos) << output;
+  EXPECT_NE(output.find("there is no file"), std::string::npos) << output;
 }
 
 }  // namespace
