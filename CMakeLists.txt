@@ -20,6 +20,11 @@ find_package(GeographicLib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core video ml)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
+# Dive-log readers (core/formats): XML (Subsurface, UDDF) and zipped phone recordings.
+find_package(pugixml REQUIRED)
+# libzip through pkg-config: Debian's libzip CMake config also demands the zipcmp/zipmerge tools.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
