@@ -3,11 +3,14 @@
 #include <filesystem>
 #include <iostream>
 
+#include <nlohmann/json.hpp>
 #include "arguments.hpp"
-#include "command_registry.hpp"
-#include "io/file_text.hpp"
-#include "io/log_reader.hpp"
 #include "attitude/attitude_estimation.hpp"
+#include "command_registry.hpp"
+#include "formats/dive_file_reader.hpp"
+#include "formats/source_merge.hpp"
+#include "formats/utc_time.hpp"
+#include "io/file_text.hpp"
 #include "pipeline/process.hpp"
 #include "track/heading_comparison_io.hpp"
 #include "track/track_io.hpp"
@@ -44,7 +47,8 @@ ProcessSettings settings_from(const Arguments& args) {
   const std::string water = args.value_or("water", "sea");
   if (water != "sea" && water != "fresh") throw std::invalid_argument("--water is sea or fresh");
   settings.water = water == "sea" ? Water::sea : Water::fresh;
-  if (args.value("surface-pressure")) settings.surface_pressure_hpa = args.number_or("surface-pressure", 0);
+  if (args.value("surface-pressure"))
+    settings.surface_pressure_hpa = args.number_or("surface-pressure", 0);
   if (args.value("declination")) settings.declination_deg = args.number_or("declination", 0);
   if (const auto stride = args.value("stride")) {
     const auto [value, sigma] = parse_pair(*stride, "stride");
@@ -67,35 +71,77 @@ ProcessSettings settings_from(const Arguments& args) {
   if (const auto method = args.value("attitude")) {
     settings.attitude_method = attitude_method_from_string(*method);
     if (!settings.attitude_method) {
-      throw std::invalid_argument("unknown --attitude '" + *method + "' (known: best, " + attitude_method_names() + ")");
+      throw std::invalid_argument("unknown --attitude '" + *method + "' (known: best, " +
+                                  attitude_method_names() + ")");
     }
   }
   settings.compare_headings = args.flag("headings");
   return settings;
 }
 
+// The IMU log, and the dive computers' files after it aligned onto its clock (--offset
+// SOURCE=SECONDS overrides the depth cross-correlation for that source).
+MergedLog merge_inputs(const Arguments& args, std::size_t dive) {
+  SensorLog log = load_sensor_log(args.positional()[0], args.positional().size() == 1 ? dive : 1);
+  std::optional<double> start;
+  if (const auto text = log.meta("start_utc")) start = parse_iso8601_utc(*text);
+  MergeSettings merge;
+  if (const auto offset = args.value("offset")) {
+    const std::size_t equals = offset->rfind('=');
+    double seconds = 0.0;
+    if (equals == std::string::npos ||
+        std::sscanf(offset->c_str() + equals + 1, "%lf", &seconds) != 1) {
+      throw std::invalid_argument("--offset needs SOURCE=SECONDS, e.g. --offset dive.fit=-12.5");
+    }
+    merge.given_offsets_s[offset->substr(0, equals)] = seconds;
+  }
+  std::vector<std::pair<DiveFile, std::size_t>> computers;
+  for (std::size_t i = 1; i < args.positional().size(); ++i) {
+    computers.emplace_back(read_dive_file(args.positional()[i]), dive);
+  }
+  return merge_sources(std::move(log), start, computers, merge);
+}
+
+// summary.json with each source's clock offset (docs/formats.md, "Several sources").
+std::string with_sources(const std::string& summary, const std::vector<SourceAlignment>& sources) {
+  nlohmann::json json = nlohmann::json::parse(summary);
+  json["sources"] = nlohmann::json::array();
+  for (const SourceAlignment& source : sources) {
+    nlohmann::json entry = {{"source", source.source},
+                            {"clock_offset_s", source.clock_offset_s},
+                            {"given", source.given}};
+    if (source.correlation) entry["depth_correlation"] = *source.correlation;
+    json["sources"].push_back(entry);
+  }
+  return json.dump(2) + "\n";
+}
+
 int run_process(const std::vector<std::string>& words) {
   const Arguments args(words,
                        {"out", "platform", "water", "surface-pressure", "declination", "stride",
-                        "current", "fix", "attitude"},
+                        "current", "fix", "attitude", "dive", "offset"},
                        {"no-smoother", "quiet", "headings"});
-  if (args.positional().size() != 1) throw std::invalid_argument("give exactly one LOG file");
+  if (args.positional().empty()) throw std::invalid_argument("give the LOG file");
   const std::filesystem::path log_path = args.positional()[0];
   const std::filesystem::path out = args.value_or("out", (log_path.parent_path() / "").string());
   const ProcessSettings settings = settings_from(args);
-  const SensorLog log = read_sensor_log(log_path);
-  const ProcessResult result = process_log(log, settings);
+  const long dive = args.integer_or("dive", 1);
+  if (dive < 1) throw std::invalid_argument("--dive is 1-based");
+  const MergedLog merged = merge_inputs(args, static_cast<std::size_t>(dive));
+  const ProcessResult result = process_log(merged.log, settings);
   std::filesystem::create_directories(out.empty() ? "." : out);
   write_track_csv(out / "track.csv", result.track);
-  write_file_text(out / "summary.json", summary_json(result.summary));
+  write_file_text(out / "summary.json", with_sources(summary_json(result.summary), merged.sources));
   if (result.headings) write_heading_comparison_csv(out / "headings.csv", *result.headings);
   if (!args.flag("quiet")) {
     std::cout << "processed " << log_path.string() << ": " << result.track.size() << " rows, "
-              << result.summary.duration_s << " s, " << result.summary.distance_m << " m, max depth "
-              << (std::isnan(result.summary.max_depth_m) ? std::string("unknown")
-                                                         : std::to_string(result.summary.max_depth_m) + " m")
-              << " -> " << (out / "track.csv").string() << ", "
-              << (out / "summary.json").string() << "\n";
+              << result.summary.duration_s << " s, " << result.summary.distance_m
+              << " m, max depth "
+              << (std::isnan(result.summary.max_depth_m)
+                      ? std::string("unknown")
+                      : std::to_string(result.summary.max_depth_m) + " m")
+              << " -> " << (out / "track.csv").string() << ", " << (out / "summary.json").string()
+              << "\n";
     for (const auto& warning : result.summary.warnings) std::cout << "warning: " << warning << "\n";
   }
   return 0;
@@ -104,10 +150,16 @@ int run_process(const std::vector<std::string>& words) {
 const CommandRegistration kRegistration{
     "process",
     {"reconstruct the track of a log",
-     "divenav process LOG [--out DIR] [--platform diver|foot|vehicle] [--water sea|fresh] "
+     "divenav process LOG [COMPUTER_FILE...] [--dive N] [--offset SOURCE=SECONDS] [--out DIR] "
+     "[--platform diver|foot|vehicle] [--water sea|fresh] "
      "[--surface-pressure HPA] [--declination DEG] [--stride M[,SIGMA]] [--current E,N] "
      "[--fix T,LAT,LON[,SIGMA]] [--attitude best|strapdown|complementary|linear-kf|ekf|smoother] "
-     "[--headings] [--no-smoother] [--quiet]",
+     "[--headings] [--no-smoother] [--quiet]\n"
+     "  LOG: a DiveNav or x-io CSV, or a Sensor Logger / phyphox folder or zip (`divenav inspect` "
+     "shows what a file holds). COMPUTER_FILE: a dive computer's FIT, Suunto JSON, Subsurface or "
+     "UDDF file of the same dive (--dive N picks it): its clock is aligned by cross-correlating "
+     "the "
+     "depth curves, its depth and fixes are used; summary.json lists clock_offset_s per source.",
      run_process}};
 
 }  // namespace
