@@ -16,8 +16,10 @@ def row(inspection, dive):
     route = dive.get("route")
     if route:
         route_text = "{}, {} / {}".format(route["points"], f(route["length_m"], 2), f(route.get("declared_length_m"), 2))
+        route_end = f(route.get("end_to_next_gps_fix_m"), 2)
     else:
         route_text = "–"
+        route_end = "–"
     start = (dive["start_utc"] or "–") + (" (wall clock)" if dive["start_is_local_time"] else "")
     name = os.path.basename(inspection["file"])
     if len(inspection["dives"]) > 1:
@@ -25,13 +27,14 @@ def row(inspection, dive):
     cells = [name, inspection["format"], str(len(inspection["dives"])), start,
              "{} / {}".format(f(dive["duration_s"]), f(dive.get("declared_duration_s"))),
              "{} / {}".format(f(dive["max_depth_m"], 2), f(dive.get("declared_max_depth_m"), 2)),
-             fixes, route_text]
+             fixes, route_text, route_end]
     return "| " + " | ".join(cells) + " |"
 
 
 print("| file | format | dives | start (UTC) | duration read / in file (s) | max depth read / in file (m) "
-      "| fixes (entry, exit, gps, site) | route points, length read / in file (m) |")
-print("|---|---|---|---|---|---|---|---|")
+      "| fixes (entry, exit, gps, site) | route points, length read / in file (m) "
+      "| route end to next GPS fix (m) |")
+print("|---|---|---|---|---|---|---|---|---|")
 for line in sys.stdin:
     inspection = json.loads(line)
     for dive in inspection["dives"]:
