@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -176,6 +177,59 @@ TEST(FormatsCli, EveryGeographicExportReadsBackInOgrinfo) {
         << name;
     EXPECT_GE(dive["fixes"].size(), 1u) << name;
   }
+}
+
+}  // namespace
+}  // namespace divenav
+
+namespace divenav {
+namespace {
+
+// A dive computer's Subsurface file of a simulated dive, its clock starting 25 s after the
+// phone's: process finds the offset from the depth curves and reports it in summary.json.
+TEST(FormatsCli, ProcessAlignsADiveComputersClock) {
+  const auto dir = test::scratch_dir("formats_cli_merge");
+  std::string output;
+  ASSERT_EQ(test::run_divenav(
+                "simulate --scenario dive --duration 600 --rate 20 --seed 5 --out " + dir.string(),
+                &output),
+            0)
+      << output;
+  const SensorLog log = read_sensor_log(dir / "log.csv");
+  ASSERT_TRUE(log.has_pressure());
+  const double surface_hpa = log.pressure_hpa[0];
+  std::string xml = "<divelog program='subsurface' version='2'><dives><dive><divecomputer>\n";
+  constexpr double kComputerStartS = 25.0;
+  for (std::size_t i = 0; i < log.size(); i += 200) {  // every 10 s
+    if (log.t_s[i] < kComputerStartS || std::isnan(log.pressure_hpa[i])) continue;
+    const double depth = std::max(0.0, (log.pressure_hpa[i] - surface_hpa) / 100.5);
+    const long t = std::lround(log.t_s[i] - kComputerStartS);
+    xml += "<sample time='" + std::to_string(t / 60) + ":" + (t % 60 < 10 ? "0" : "") +
+           std::to_string(t % 60) + " min' depth='" + std::to_string(depth) + " m'/>\n";
+  }
+  xml += "</divecomputer></dive></dives></divelog>\n";
+  std::ofstream(dir / "computer.xml") << xml;
+  ASSERT_EQ(test::run_divenav("process " + (dir / "log.csv").string() + " " +
+                                  (dir / "computer.xml").string() + " --out " +
+                                  (dir / "out").string() + " --quiet",
+                              &output),
+            0)
+      << output;
+  const auto summary = nlohmann::json::parse(read_file_text(dir / "out" / "summary.json"));
+  ASSERT_EQ(summary["sources"].size(), 2u);
+  EXPECT_DOUBLE_EQ(summary["sources"][0]["clock_offset_s"].get<double>(), 0.0);
+  EXPECT_NEAR(summary["sources"][1]["clock_offset_s"].get<double>(), kComputerStartS, 1.0);
+  EXPECT_GT(summary["sources"][1]["depth_correlation"].get<double>(), 0.95);
+  // Forced to a wrong offset the curves are not checked; a given offset is reported as given.
+  ASSERT_EQ(test::run_divenav(
+                "process " + (dir / "log.csv").string() + " " + (dir / "computer.xml").string() +
+                    " --offset computer.xml=40 --out " + (dir / "out2").string() + " --quiet",
+                &output),
+            0)
+      << output;
+  const auto forced = nlohmann::json::parse(read_file_text(dir / "out2" / "summary.json"));
+  EXPECT_DOUBLE_EQ(forced["sources"][1]["clock_offset_s"].get<double>(), 40.0);
+  EXPECT_TRUE(forced["sources"][1]["given"].get<bool>());
 }
 
 }  // namespace
