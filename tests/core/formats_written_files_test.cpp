@@ -228,6 +228,21 @@ TEST(FormatsWritten, SensorLoggerIosAndAndroidGiveTheSameSpecificForce) {
   EXPECT_EQ(format_iso8601_utc(*file.dives[0].start_utc_s), "2024-06-01T10:00:00Z");
 }
 
+TEST(FormatsWritten, SensorLoggerRawAccelerometerIsNotGivenGravityTwice) {
+  const auto dir = test::scratch_dir("formats_sensor_logger_raw");
+  for (auto [name, text] : sensor_logger_files("android", "", 9.8)) {
+    if (name == "Accelerometer.csv") {  // a recording whose accelerometer already holds 1 g
+      for (std::size_t at = text.find(",0.1,0,0.2"); at != std::string::npos;
+           at = text.find(",0.1,0,0.2", at + 1)) {
+        text.replace(at, 10, ",9.7,0,0.2");
+      }
+    }
+    write(dir / name, text);
+  }
+  const SensorLog log = load_sensor_log(dir);
+  EXPECT_NEAR(log.accel_mps2[10].z(), 9.7, 1e-9);  // not 9.7 + 9.8
+}
+
 TEST(FormatsWritten, SensorLoggerWithoutGravityOrWithBadCellsIsRefused) {
   const auto dir = test::scratch_dir("formats_sensor_logger_bad");
   for (const auto& [name, text] : sensor_logger_files("iOS", "", -9.8)) {
