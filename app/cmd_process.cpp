@@ -4,11 +4,14 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "attitude/attitude_estimation.hpp"
 #include "command_registry.hpp"
+#include "formats/dive_file_reader.hpp"
+#include "formats/source_merge.hpp"
+#include "formats/utc_time.hpp"
 #include "io/file_text.hpp"
-#include "io/log_reader.hpp"
 #include "option_helpers.hpp"
 #include "pipeline/process.hpp"
 #include "track/heading_comparison_io.hpp"
@@ -19,6 +22,9 @@ namespace {
 
 struct ProcessOptions {
   std::filesystem::path log;
+  std::vector<std::filesystem::path> computers;
+  std::size_t dive = 1;
+  std::vector<std::string> offsets;
   std::optional<std::string> out;
   std::string platform = "diver";
   std::string water = "sea";
@@ -34,9 +40,22 @@ struct ProcessOptions {
 };
 
 void declare(CLI::App& app, ProcessOptions& o) {
-  app.add_option("LOG", o.log, "the sensor log to reconstruct (docs/formats.md)")
+  app.add_option("LOG", o.log,
+                 "the IMU log to reconstruct: DiveNav or x-io CSV, Sensor Logger or phyphox "
+                 "folder/zip (docs/formats.md)")
       ->required()
       ->type_name("FILE");
+  app.add_option("COMPUTER_FILE", o.computers,
+                 "dive computers' files of the same dive (FIT, Suunto JSON, Subsurface, UDDF): "
+                 "clock aligned by the depth curves, their depth and fixes used")
+      ->type_name("FILE");
+  app.add_option("--dive", o.dive, "which dive of a multi-dive file (1-based)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
+  add_repeated(app, "--offset", o.offsets,
+               "clock offset of a source in seconds (SOURCE = its path or file name), instead of "
+               "the depth cross-correlation; repeat for several",
+               "SOURCE=SECONDS");
   app.add_option("--out", o.out,
                  "folder for track.csv and summary.json (default: the log's folder)")
       ->type_name("DIR");
@@ -123,15 +142,49 @@ ProcessSettings settings_from(const ProcessOptions& o) {
   return settings;
 }
 
+// The IMU log, and the dive computers' files after it aligned onto its clock.
+MergedLog merge_inputs(const ProcessOptions& o) {
+  SensorLog log = load_sensor_log(o.log, o.computers.empty() ? o.dive : 1);
+  std::optional<double> start;
+  if (const auto text = log.meta("start_utc")) start = parse_iso8601_utc(*text);
+  MergeSettings merge;
+  for (const std::string& offset : o.offsets) {
+    const std::size_t equals = offset.rfind('=');
+    double seconds = 0.0;
+    if (equals == std::string::npos ||
+        std::sscanf(offset.c_str() + equals + 1, "%lf", &seconds) != 1) {
+      throw std::invalid_argument("--offset needs SOURCE=SECONDS, e.g. --offset dive.fit=-12.5");
+    }
+    merge.given_offsets_s[offset.substr(0, equals)] = seconds;
+  }
+  std::vector<std::pair<DiveFile, std::size_t>> computers;
+  for (const auto& path : o.computers) computers.emplace_back(read_dive_file(path), o.dive);
+  return merge_sources(std::move(log), start, computers, merge);
+}
+
+// summary.json with each source's clock offset (docs/formats.md, "Several sources").
+std::string with_sources(const std::string& summary, const std::vector<SourceAlignment>& sources) {
+  nlohmann::json json = nlohmann::json::parse(summary);
+  json["sources"] = nlohmann::json::array();
+  for (const SourceAlignment& source : sources) {
+    nlohmann::json entry = {{"source", source.source},
+                            {"clock_offset_s", source.clock_offset_s},
+                            {"given", source.given}};
+    if (source.correlation) entry["depth_correlation"] = *source.correlation;
+    json["sources"].push_back(entry);
+  }
+  return json.dump(2) + "\n";
+}
+
 int run_process(const ProcessOptions& o) {
   const std::filesystem::path& log_path = o.log;
   const std::filesystem::path out = o.out.value_or((log_path.parent_path() / "").string());
   const ProcessSettings settings = settings_from(o);
-  const SensorLog log = read_sensor_log(log_path);
-  const ProcessResult result = process_log(log, settings);
+  const MergedLog merged = merge_inputs(o);
+  const ProcessResult result = process_log(merged.log, settings);
   std::filesystem::create_directories(out.empty() ? "." : out);
   write_track_csv(out / "track.csv", result.track);
-  write_file_text(out / "summary.json", summary_json(result.summary));
+  write_file_text(out / "summary.json", with_sources(summary_json(result.summary), merged.sources));
   if (result.headings) write_heading_comparison_csv(out / "headings.csv", *result.headings);
   if (!o.quiet) {
     std::cout << "processed " << log_path.string() << ": " << result.track.size() << " rows, "

@@ -84,7 +84,7 @@ TEST(CommandLine, AnOptionGivenTwiceThatTakesOneValueIsAnError) {
 }
 
 TEST(CommandLine, UnknownCommandIsAUsageErrorWithoutOpeningAWindow) {
-  for (const std::string word : {"inspect", "frobnicate"}) {
+  for (const std::string word : {"inspekt", "frobnicate"}) {
     std::string output;
     EXPECT_EQ(test::run_divenav(word, &output, kNoDisplay), 2) << output;
     EXPECT_NE(output.find("divenav: unknown command '" + word + "'; see divenav help"),
@@ -93,8 +93,8 @@ TEST(CommandLine, UnknownCommandIsAUsageErrorWithoutOpeningAWindow) {
     EXPECT_EQ(output.find("display"), std::string::npos) << "no window was tried: " << output;
   }
   std::string output;
-  EXPECT_EQ(test::run_divenav("help inspect", &output), 2) << output;
-  EXPECT_NE(output.find("unknown command 'inspect'"), std::string::npos) << output;
+  EXPECT_EQ(test::run_divenav("help inspekt", &output), 2) << output;
+  EXPECT_NE(output.find("unknown command 'inspekt'"), std::string::npos) << output;
 }
 
 TEST(CommandLine, UnknownOptionIsAUsageErrorNamingIt) {
