@@ -1,0 +1,18 @@
+#include "plan/water_column.hpp"
+
+namespace divenav {
+
+double WaterColumn::bar_per_m() const {
+  constexpr double kStandardGravity_mps2 = 9.80665;
+  return density_kg_l * 1000.0 * kStandardGravity_mps2 * 1e-5;
+}
+
+double WaterColumn::pressure_bar(double depth_m) const {
+  return surface_pressure_bar + bar_per_m() * depth_m;
+}
+
+double WaterColumn::depth_m(double pressure_bar) const {
+  return (pressure_bar - surface_pressure_bar) / bar_per_m();
+}
+
+}  // namespace divenav
