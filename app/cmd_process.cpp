@@ -1,4 +1,5 @@
 // divenav process: reconstructs the track of a log (docs/formats.md for the outputs).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "io/log_reader.hpp"
 #include "attitude/attitude_estimation.hpp"
 #include "pipeline/process.hpp"
+#include "plan/diver_profile.hpp"
 #include "track/heading_comparison_io.hpp"
 #include "track/track_io.hpp"
 
@@ -52,6 +54,14 @@ ProcessSettings settings_from(const Arguments& args) {
     settings.dead_reckoning.stride_sigma_m = sigma > 0.0 ? sigma : 0.05 * value;
     settings.stride_given = true;
   }
+  if (const auto diver = args.value("diver")) {
+    // The kick calibration (`divenav calibrate-kicks`): its spread is the prior's 1σ, 2 % at least.
+    if (settings.stride_given) throw std::invalid_argument("give --stride or --diver, not both");
+    const DiverProfile profile = load_diver_profile(*diver);
+    settings.dead_reckoning.stride_m = profile.stride_m;
+    settings.dead_reckoning.stride_sigma_m = std::max(profile.stride_sd_m, 0.02 * profile.stride_m);
+    settings.stride_given = true;
+  }
   if (const auto current = args.value("current")) {
     double east = 0.0;
     double north = 0.0;
@@ -77,7 +87,7 @@ ProcessSettings settings_from(const Arguments& args) {
 int run_process(const std::vector<std::string>& words) {
   const Arguments args(words,
                        {"out", "platform", "water", "surface-pressure", "declination", "stride",
-                        "current", "fix", "attitude"},
+                        "current", "fix", "attitude", "diver"},
                        {"no-smoother", "quiet", "headings"});
   if (args.positional().size() != 1) throw std::invalid_argument("give exactly one LOG file");
   const std::filesystem::path log_path = args.positional()[0];
@@ -105,7 +115,8 @@ const CommandRegistration kRegistration{
     "process",
     {"reconstruct the track of a log",
      "divenav process LOG [--out DIR] [--platform diver|foot|vehicle] [--water sea|fresh] "
-     "[--surface-pressure HPA] [--declination DEG] [--stride M[,SIGMA]] [--current E,N] "
+     "[--surface-pressure HPA] [--declination DEG] [--stride M[,SIGMA] | --diver DIVER.json] "
+     "[--current E,N] "
      "[--fix T,LAT,LON[,SIGMA]] [--attitude best|strapdown|complementary|linear-kf|ekf|smoother] "
      "[--headings] [--no-smoother] [--quiet]",
      run_process}};

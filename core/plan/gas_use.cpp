@@ -27,15 +27,16 @@ std::vector<CylinderUse> plan_gas_use(const DecoSchedule& schedule,
     const double bar_min = pressure_minutes(s, water);
     const bool bottom = is_bottom(s.phase);
     use[s.gas].used_l += bar_min * (bottom ? settings.bottom_sac_l_min : settings.deco_sac_l_min);
-    if (!bottom) {
-      const double sac = s.gas == 0 ? settings.bottom_sac_l_min : settings.deco_sac_l_min;
-      use[s.gas].reserve_l += settings.reserve_sac_factor * sac * bar_min;
+    if (!bottom && s.gas == 0) {
+      use[0].reserve_l += settings.reserve_sac_factor * settings.bottom_sac_l_min * bar_min;
     }
   }
   if (!use.empty()) {
     use[0].reserve_l += settings.reserve_sac_factor * settings.bottom_sac_l_min *
                         settings.problem_min * water.pressure_bar(schedule.max_depth_m);
   }
+  // Deco gases: the rule of thirds, a reserve of half the planned use.
+  for (std::size_t i = 1; i < use.size(); ++i) use[i].reserve_l = 0.5 * use[i].used_l;
   for (std::size_t i = 0; i < use.size(); ++i) {
     const Cylinder& c = cylinders[i];
     use[i].end_bar = c.pressure_bar - use[i].used_l / c.volume_l;

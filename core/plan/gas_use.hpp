@@ -2,9 +2,10 @@
 // The gas a planned profile uses from each cylinder, and whether what is left covers the reserve
 // ("rock bottom"): the gas two divers need, breathing `reserve_sac_factor` times the SAC (two
 // divers, stressed), to solve a problem for `problem_min` at the deepest point and then make the
-// planned ascent on that cylinder. SAC is in litres per minute at 1 bar, so a cylinder of V
-// litres at P bar holds V·P litres (ideal gas); the bottom SAC applies to descent and levels,
-// the deco SAC to ascent and stops.
+// planned ascent on that cylinder (the bottom gas, cylinder 0); a deco gas keeps a third in
+// reserve (rule of thirds: half its planned use). SAC is in litres per minute at 1 bar, so a
+// cylinder of V litres at P bar holds V·P litres (ideal gas); the bottom SAC applies to descent and
+// levels, the deco SAC to ascent and stops.
 #include <string>
 #include <vector>
 

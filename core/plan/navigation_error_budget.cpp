@@ -1,11 +1,9 @@
 #include "plan/navigation_error_budget.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <random>
 
 #include "math/rotation.hpp"
-#include "position/drift_model.hpp"
 
 namespace divenav {
 namespace {
@@ -34,31 +32,20 @@ Eigen::Matrix2d heading_second_moment(double steer_i, double steer_j, double var
   return m;
 }
 
-}  // namespace
-
-ErrorEllipse ellipse_95(const Eigen::Matrix2d& covariance_m2, const Eigen::Vector2d& mean_offset) {
-  ErrorEllipse e;
-  e.mean_offset_en_m = mean_offset;
-  e.covariance_m2 = covariance_m2;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(covariance_m2);
-  const Eigen::Vector2d values = solver.eigenvalues().cwiseMax(0.0);
-  // horizontal_radius_m(σ, 0.95) = σ √(−2 ln 0.05) = σ √5.991: the chi-square(2) 95 % quantile.
-  e.semi_major_m = horizontal_radius_m(std::sqrt(values(1)), 0.95);
-  e.semi_minor_m = horizontal_radius_m(std::sqrt(values(0)), 0.95);
-  const Eigen::Vector2d axis = solver.eigenvectors().col(1);
-  double heading = rad_to_deg(std::atan2(axis.x(), axis.y()));
-  heading = std::fmod(heading + 360.0, 180.0);
-  e.major_axis_heading_deg = heading;
-  return e;
+TurnPointError turn_point_error(const Eigen::Matrix2d& covariance_m2,
+                                const Eigen::Vector2d& mean_offset_en_m) {
+  return {mean_offset_en_m, covariance_m2, ellipse_95(covariance_m2)};
 }
 
-std::vector<ErrorEllipse> turn_point_ellipses(const std::vector<LegSolution>& legs, double swim_mps,
-                                              const NavUncertainty& u) {
+}  // namespace
+
+std::vector<TurnPointError> turn_point_ellipses(const std::vector<LegSolution>& legs,
+                                                double swim_mps, const NavUncertainty& u) {
   const double bias_var = std::pow(deg_to_rad(u.heading_bias_deg), 2);
   const double leg_var = std::pow(deg_to_rad(u.heading_leg_deg), 2);
   const double stride_var = u.stride_relative * u.stride_relative;
   const double heading_var = bias_var + leg_var;
-  std::vector<ErrorEllipse> out;
+  std::vector<TurnPointError> out;
   Eigen::Matrix2d second = Eigen::Matrix2d::Zero();  // E[S Sᵀ], S = Σ water displacements
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();    // E[S]
   Eigen::Vector2d planned_water = Eigen::Vector2d::Zero();
@@ -83,14 +70,16 @@ std::vector<ErrorEllipse> turn_point_ellipses(const std::vector<LegSolution>& le
     elapsed_s += legs[k].time_s;
     const Eigen::Matrix2d current_cov =
         Eigen::Matrix2d::Identity() * std::pow(u.current_mps * elapsed_s, 2);
-    out.push_back(ellipse_95(second - mean * mean.transpose() + current_cov, mean - planned_water));
+    out.push_back(
+        turn_point_error(second - mean * mean.transpose() + current_cov, mean - planned_water));
   }
   return out;
 }
 
-std::vector<ErrorEllipse> turn_point_ellipses_monte_carlo(const std::vector<LegSolution>& legs,
-                                                          double swim_mps, const NavUncertainty& u,
-                                                          int runs, std::uint64_t seed) {
+std::vector<TurnPointError> turn_point_ellipses_monte_carlo(const std::vector<LegSolution>& legs,
+                                                            double swim_mps,
+                                                            const NavUncertainty& u, int runs,
+                                                            std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   const std::size_t n = legs.size();
@@ -110,11 +99,11 @@ std::vector<ErrorEllipse> turn_point_ellipses_monte_carlo(const std::vector<LegS
       sum_sq[k] += error * error.transpose();
     }
   }
-  std::vector<ErrorEllipse> out;
+  std::vector<TurnPointError> out;
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector2d mean = sum[k] / runs;
     const Eigen::Matrix2d cov = (sum_sq[k] - runs * mean * mean.transpose()) / (runs - 1.0);
-    out.push_back(ellipse_95(cov, mean));
+    out.push_back(turn_point_error(cov, mean));
   }
   return out;
 }

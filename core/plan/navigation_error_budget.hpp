@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "plan/navigation_leg.hpp"
+#include "track/track.hpp"
 
 namespace divenav {
 
@@ -26,26 +27,22 @@ struct NavUncertainty {
   double current_mps = 0.0;      // 1σ per axis of the current's error, constant over the dive
 };
 
-struct ErrorEllipse {
+// The position error at one turn point: its mean, covariance and 95 % ellipse (track.hpp's
+// ellipse_95: chi-square with 2 degrees of freedom, major axis as a heading in 0..180).
+struct TurnPointError {
   Eigen::Vector2d mean_offset_en_m = Eigen::Vector2d::Zero();  // E[position] − planned
   Eigen::Matrix2d covariance_m2 = Eigen::Matrix2d::Zero();     // east/north
-  double semi_major_m = 0.0;  // 95 % (chi-square, 2 degrees of freedom)
-  double semi_minor_m = 0.0;
-  double major_axis_heading_deg = 0.0;  // compass heading of the major axis, 0..180
+  ErrorEllipse ellipse95;
 };
 
-// The 95 % ellipse of a covariance (semi-axes √(5.991 λ)).
-[[nodiscard]] ErrorEllipse ellipse_95(const Eigen::Matrix2d& covariance_m2,
-                                      const Eigen::Vector2d& mean_offset_en_m);
-
 // One ellipse per leg, at its end (the last is the route's end).
-[[nodiscard]] std::vector<ErrorEllipse> turn_point_ellipses(const std::vector<LegSolution>& legs,
-                                                            double swim_mps,
-                                                            const NavUncertainty& uncertainty);
+[[nodiscard]] std::vector<TurnPointError> turn_point_ellipses(const std::vector<LegSolution>& legs,
+                                                              double swim_mps,
+                                                              const NavUncertainty& uncertainty);
 
 // The same model drawn `runs` times (fixed seed: repeatable): the sample mean and covariance of
 // the position error at each turn point.
-[[nodiscard]] std::vector<ErrorEllipse> turn_point_ellipses_monte_carlo(
+[[nodiscard]] std::vector<TurnPointError> turn_point_ellipses_monte_carlo(
     const std::vector<LegSolution>& legs, double swim_mps, const NavUncertainty& uncertainty,
     int runs, std::uint64_t seed);
 

@@ -73,9 +73,9 @@ nlohmann::json legs_json(const PlanOutcome& o) {
                     {"end_east_m", l.end_en_m.x()},
                     {"end_north_m", l.end_en_m.y()},
                     {"ellipse95_end",
-                     {{"semi_major_m", e.semi_major_m},
-                      {"semi_minor_m", e.semi_minor_m},
-                      {"major_axis_heading_deg", e.major_axis_heading_deg},
+                     {{"semi_major_m", e.ellipse95.semi_major_m},
+                      {"semi_minor_m", e.ellipse95.semi_minor_m},
+                      {"major_axis_heading_deg", e.ellipse95.major_axis_heading_deg},
                       {"mean_offset_east_m", e.mean_offset_en_m.x()},
                       {"mean_offset_north_m", e.mean_offset_en_m.y()}}}});
   }

@@ -24,8 +24,8 @@ struct PlanOutcome {
   std::optional<int> ndl_min;  // nullopt: over 300 min
   std::vector<CylinderUse> gas;
   std::vector<LegSolution> legs;
-  std::vector<ErrorEllipse> ellipses;  // one per leg, at its end
-  NavUncertainty uncertainty;          // as used
+  std::vector<TurnPointError> ellipses;  // one per leg, at its end
+  NavUncertainty uncertainty;            // as used
   double stride_m = 0.0;
   std::vector<std::string> warnings;
 };

@@ -27,7 +27,9 @@ std::vector<double> sample_instants(double duration_s, double rate_hz, double ji
 }
 
 // Thermocline: warm at the surface, cooler below about 10 m.
-double water_temperature_c(double depth_m) { return 18.0 - 6.0 * (1.0 - std::exp(-depth_m / 10.0)); }
+double water_temperature_c(double depth_m) {
+  return 18.0 - 6.0 * (1.0 - std::exp(-depth_m / 10.0));
+}
 
 void add_fixes(Simulation& sim, std::mt19937_64& random) {
   const Georeference site(sim.settings.site_lat_deg, sim.settings.site_lon_deg);
@@ -36,7 +38,8 @@ void add_fixes(Simulation& sim, std::mt19937_64& random) {
     const TruthState state = truth_at(sim.scenario.path, fix_time_s);
     const LatLon measured = site.to_lat_lon(state.position_enu_m.x() + error(random),
                                             state.position_enu_m.y() + error(random));
-    sim.log.fixes.push_back({fix_time_s, measured.lat_deg, measured.lon_deg, sim.settings.fix_sigma_m});
+    sim.log.fixes.push_back(
+        {fix_time_s, measured.lat_deg, measured.lon_deg, sim.settings.fix_sigma_m});
   }
 }
 
@@ -58,11 +61,13 @@ void measure_rows(Simulation& sim, const std::vector<double>& instants, SensorMo
     sim.log.t_s.push_back(instants[j]);
     sim.log.accel_mps2.push_back(sensors.accel(specific_force, dt));
     sim.log.gyro_radps.push_back(sensors.gyro(state.body_rate_radps, dt));
-    if (sim.settings.with_magnetometer) sim.log.mag_uT.push_back(sensors.mag(enu_to_device * field_enu));
+    if (sim.settings.with_magnetometer)
+      sim.log.mag_uT.push_back(sensors.mag(enu_to_device * field_enu));
     if (sim.settings.with_pressure) {
       const bool sampled = j % pressure_every == 0;
       const double depth_m = -state.position_enu_m.z();
-      const double pressure = sim.settings.surface_pressure_hpa + density * sim.gravity_mps2 * depth_m / 100.0;
+      const double pressure =
+          sim.settings.surface_pressure_hpa + density * sim.gravity_mps2 * depth_m / 100.0;
       sim.log.pressure_hpa.push_back(sampled ? sensors.pressure(pressure) : NAN);
       sim.log.temp_c.push_back(sampled ? water_temperature_c(std::max(0.0, depth_m)) +
                                              temperature_noise(temperature_random)
@@ -75,13 +80,17 @@ void measure_rows(Simulation& sim, const std::vector<double>& instants, SensorMo
 }  // namespace
 
 Simulation simulate(const SimulationSettings& settings) {
+  return simulate_scenario(settings, make_scenario(settings.scenario));
+}
+
+Simulation simulate_scenario(const SimulationSettings& settings, Scenario scenario) {
   if (!(settings.rate_hz >= 1.0 && settings.rate_hz <= 2000.0)) {
     throw std::invalid_argument("sample rate must be between 1 and 2000 Hz");
   }
   Simulation sim;
   sim.settings = settings;
   sim.grade = sensor_grade(settings.grade);
-  sim.scenario = make_scenario(settings.scenario);
+  sim.scenario = std::move(scenario);
   sim.gravity_mps2 = normal_gravity_mps2(settings.site_lat_deg);
   std::mt19937_64 random(settings.scenario.seed * 0x9E3779B97F4A7C15ULL + 17);
   SensorModel sensors(sim.grade, settings.rate_hz, random());
@@ -130,7 +139,8 @@ std::string sensors_json(const Simulation& sim) {
       {"rate_hz", sim.settings.rate_hz},
       {"accel", errors_json(g.accel)},
       {"gyro", errors_json(g.gyro)},
-      {"units", "accel m/s^2 (density m/s^2/sqrt(Hz), walk m/s^2/sqrt(s)); gyro rad/s; mag uT; hPa"},
+      {"units",
+       "accel m/s^2 (density m/s^2/sqrt(Hz), walk m/s^2/sqrt(s)); gyro rad/s; mag uT; hPa"},
       {"mag_noise_uT", g.mag_noise_uT},
       {"pressure_noise_hpa", g.pressure_noise_hpa},
       {"pressure_quantum_hpa", g.pressure_quantum_hpa},

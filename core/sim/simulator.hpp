@@ -46,6 +46,9 @@ struct Simulation {
 };
 
 [[nodiscard]] Simulation simulate(const SimulationSettings& settings);
+// The same for a scenario built elsewhere (e.g. a dive plan's rehearsal); settings.scenario
+// then only gives the seed.
+[[nodiscard]] Simulation simulate_scenario(const SimulationSettings& settings, Scenario scenario);
 
 // DIR/log.csv (what the device would write), DIR/truth.csv (ground truth per row) and
 // DIR/sensors.json (the error model and the errors drawn). Creates DIR.

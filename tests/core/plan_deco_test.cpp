@@ -161,6 +161,17 @@ TEST(PlanGas, LevelDiveUsesSacTimesAmbientPressure) {
   EXPECT_FALSE(use[0].below_reserve);
 }
 
+TEST(PlanGas, RockBottomOfTestMetricIsNearSubsurfacesMinimumGas) {
+  // Subsurface's testMetric expects a minimum gas of 148 bar in the 36 L bottom cylinder (SAC
+  // factor 4, 4 min problem solving, bottom SAC 20 L/min). Ours breathes the bottom SAC on the
+  // ascent as well: within 5 %.
+  const DecoSettings s = subsurface_test_metric();
+  const DecoSchedule d = plan_decompression(s, {{79.0, 1800.0}});
+  const auto use = plan_gas_use(d, {{36.0, 232.0}, {11.0, 200.0}, {7.0, 200.0}}, s.water, {});
+  EXPECT_NEAR(use[0].reserve_bar, 148.0, 0.05 * 148.0);
+  EXPECT_NEAR(use[1].reserve_l, 0.5 * use[1].used_l, 1e-9);
+}
+
 TEST(PlanGas, SmallCylinderWarnsBelowRockBottom) {
   const DecoSettings s = air_gf100(20.0);
   const DecoSchedule d = plan_decompression(s, {{30.0, 15.0 * 60.0}});

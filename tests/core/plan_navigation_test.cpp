@@ -73,23 +73,23 @@ TEST(PlanNavigation, EllipseOfOneLegIsTheSmallAngleClosedForm) {
   u.heading_leg_deg = 1.0;
   const auto e = turn_point_ellipses({leg}, 0.5, u).front();
   const double sigma = 200.0 * 1.0 * M_PI / 180.0;
-  EXPECT_NEAR(e.semi_major_m,
+  EXPECT_NEAR(e.ellipse95.semi_major_m,
               std::sqrt(5.991464547) * sigma * std::exp(-0.5 * std::pow(M_PI / 180.0, 2)) *
                   std::sqrt(std::sinh(std::pow(M_PI / 180.0, 2)) / std::pow(M_PI / 180.0, 2)),
               1e-6);
-  EXPECT_NEAR(e.major_axis_heading_deg, 90.0, 1e-6);  // across a northbound leg
+  EXPECT_NEAR(e.ellipse95.major_axis_heading_deg, 90.0, 1e-6);  // across a northbound leg
   // A stride spread alone stretches along the leg: σ = L σε.
   NavUncertainty stride;
   stride.stride_relative = 0.05;
   const auto s = turn_point_ellipses({leg}, 0.5, stride).front();
-  EXPECT_NEAR(s.semi_major_m, std::sqrt(5.991464547) * 200.0 * 0.05, 1e-6);
-  EXPECT_NEAR(std::fmod(s.major_axis_heading_deg, 180.0), 0.0, 1e-6);
+  EXPECT_NEAR(s.ellipse95.semi_major_m, std::sqrt(5.991464547) * 200.0 * 0.05, 1e-6);
+  EXPECT_NEAR(std::fmod(s.ellipse95.major_axis_heading_deg, 180.0), 0.0, 1e-6);
   // A current error alone: a circle of σ t.
   NavUncertainty current;
   current.current_mps = 0.02;
   const auto c = turn_point_ellipses({leg}, 0.5, current).front();
-  EXPECT_NEAR(c.semi_major_m, std::sqrt(5.991464547) * 0.02 * 400.0, 1e-6);
-  EXPECT_NEAR(c.semi_minor_m, c.semi_major_m, 1e-6);
+  EXPECT_NEAR(c.ellipse95.semi_major_m, std::sqrt(5.991464547) * 0.02 * 400.0, 1e-6);
+  EXPECT_NEAR(c.ellipse95.semi_minor_m, c.ellipse95.semi_major_m, 1e-6);
 }
 
 TEST(PlanNavigation, CompassBiasOnASquareIsARotationOfTheWholeRoute) {
@@ -98,9 +98,9 @@ TEST(PlanNavigation, CompassBiasOnASquareIsARotationOfTheWholeRoute) {
   NavUncertainty u;
   u.heading_bias_deg = 5.0;
   const auto e = turn_point_ellipses(square(100.0, {0.0, 0.0}), 0.4, u);
-  EXPECT_LT(e.back().semi_major_m, 1e-6);
-  EXPECT_GT(e[1].semi_major_m, e[0].semi_major_m);
-  EXPECT_NEAR(e[1].semi_major_m,
+  EXPECT_LT(e.back().ellipse95.semi_major_m, 1e-6);
+  EXPECT_GT(e[1].ellipse95.semi_major_m, e[0].ellipse95.semi_major_m);
+  EXPECT_NEAR(e[1].ellipse95.semi_major_m,
               std::sqrt(5.991464547) * std::sqrt(2.0) * 100.0 * 5.0 * M_PI / 180.0, 0.5);
 }
 
@@ -115,10 +115,12 @@ TEST(PlanNavigation, ErrorBudgetAgreesWithMonteCarloWithin5Percent) {
   const auto mc = turn_point_ellipses_monte_carlo(legs, 0.4, u, 40000, 7);
   ASSERT_EQ(closed.size(), mc.size());
   for (std::size_t k = 0; k < closed.size(); ++k) {
-    EXPECT_NEAR(mc[k].semi_major_m / closed[k].semi_major_m, 1.0, 0.05) << "turn point " << k;
-    EXPECT_NEAR(mc[k].semi_minor_m / closed[k].semi_minor_m, 1.0, 0.05) << "turn point " << k;
+    EXPECT_NEAR(mc[k].ellipse95.semi_major_m / closed[k].ellipse95.semi_major_m, 1.0, 0.05)
+        << "turn point " << k;
+    EXPECT_NEAR(mc[k].ellipse95.semi_minor_m / closed[k].ellipse95.semi_minor_m, 1.0, 0.05)
+        << "turn point " << k;
     EXPECT_NEAR((mc[k].mean_offset_en_m - closed[k].mean_offset_en_m).norm(), 0.0,
-                0.05 * closed[k].semi_major_m);
+                0.05 * closed[k].ellipse95.semi_major_m);
   }
 }
 
@@ -130,8 +132,8 @@ TEST(PlanNavigation, LargeHeadingErrorsStayExactAgainstMonteCarlo) {
   const auto closed = turn_point_ellipses(legs, 0.4, u);
   const auto mc = turn_point_ellipses_monte_carlo(legs, 0.4, u, 40000, 11);
   for (std::size_t k = 0; k < closed.size(); ++k) {
-    EXPECT_NEAR(mc[k].semi_major_m / closed[k].semi_major_m, 1.0, 0.05) << k;
-    EXPECT_NEAR(mc[k].semi_minor_m / closed[k].semi_minor_m, 1.0, 0.05) << k;
+    EXPECT_NEAR(mc[k].ellipse95.semi_major_m / closed[k].ellipse95.semi_major_m, 1.0, 0.05) << k;
+    EXPECT_NEAR(mc[k].ellipse95.semi_minor_m / closed[k].ellipse95.semi_minor_m, 1.0, 0.05) << k;
   }
 }
 
