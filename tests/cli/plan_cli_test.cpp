@@ -230,3 +230,39 @@ TEST(PlanCli, ProcessTakesTheStrideFromADiverProfile) {
 
 }  // namespace
 }  // namespace divenav
+
+namespace divenav {
+namespace {
+
+TEST(PlanCli, KickCalibrationFromTheLogOfAnOutAndBackSwim) {
+  // The simulator swims a 60 m line out and back twice at 0.8 m per kick (no current); the
+  // pipeline counts each leg's kicks from the log.
+  const auto dir = test::scratch_dir("plan_cli_kicks_log");
+  auto plan = nlohmann::json::parse(read_file_text(example_plan()));
+  plan["route"]["stride_m"] = 0.8;
+  plan["route"]["swim_mps"] = 0.6;
+  plan["route"]["current"]["mps"] = 0.0;
+  plan["route"]["legs"] = nlohmann::json::array();
+  for (const double course : {0.0, 180.0, 0.0, 180.0})
+    plan["route"]["legs"].push_back({{"course_deg", course}, {"distance_m", 60}, {"depth_m", 15}});
+  const std::string text = plan.dump(2);
+  const auto plan_path = dir / "line.json";
+  std::ofstream(plan_path) << text;
+  std::string output;
+  ASSERT_EQ(test::run_divenav("plan " + plan_path.string() +
+                                  " --no-slate --rehearse --seed 3 --out " + dir.string(),
+                              &output),
+            0)
+      << output;
+  ASSERT_EQ(test::run_divenav("calibrate-kicks " + (dir / "rehearsal" / "log.csv").string() +
+                                  " --line 60 --out " + (dir / "diver.json").string(),
+                              &output),
+            0)
+      << output;
+  const auto diver = nlohmann::json::parse(read_file_text(dir / "diver.json"));
+  EXPECT_EQ(diver["legs_kicks"].size(), 4u) << diver.dump();
+  EXPECT_NEAR(diver["stride_m"].get<double>(), 0.8, 0.05 * 0.8) << diver.dump();
+}
+
+}  // namespace
+}  // namespace divenav
