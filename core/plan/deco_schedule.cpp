@@ -144,7 +144,7 @@ int best_gas(const DecoSettings& s, double depth_m, int current) {
   return best;
 }
 
-void run_levels(const DecoSettings& s, const std::vector<Level>& levels, Diver& diver) {
+void run_levels(const std::vector<Level>& levels, Diver& diver) {
   for (std::size_t i = 0; i < levels.size(); ++i) {
     const std::string where = "/levels/" + std::to_string(i);
     if (!(levels[i].depth_m > 0.0))
@@ -161,7 +161,6 @@ void run_levels(const DecoSettings& s, const std::vector<Level>& levels, Diver& 
     }
     diver.stay(std::max(0.0, remaining_s), SegmentPhase::level);
   }
-  (void)s;
 }
 
 // Wait at the current stop until the runtime reaches the next multiple of the deco step.
@@ -199,7 +198,7 @@ DecoSchedule plan_decompression(const DecoSettings& settings, const std::vector<
   if (levels.empty()) throw PlanValueError("/levels", "a plan needs at least one level");
   DecoSchedule schedule;
   Diver diver(settings, &schedule.segments);
-  run_levels(settings, levels, diver);
+  run_levels(levels, diver);
   for (const auto& level : levels)
     schedule.max_depth_m = std::max(schedule.max_depth_m, level.depth_m);
   ascend(settings, diver, schedule);
