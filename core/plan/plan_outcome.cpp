@@ -183,7 +183,9 @@ std::optional<std::string> route_gpx(const DivePlan& plan, const PlanOutcome& o)
   std::vector<std::pair<std::string, LatLon>> points{{"Start", geo.to_lat_lon(0.0, 0.0)}};
   for (std::size_t i = 0; i < o.legs.size(); ++i) {
     const auto& end = o.legs[i].end_en_m;
-    const std::string name = i + 1 == o.legs.size() ? "End" : "T" + std::to_string(i + 1);
+    // Built by appending: "T" + to_string trips GCC 12's false -Wrestrict (GCC bug 105329).
+    std::string name = i + 1 == o.legs.size() ? "End" : "T";
+    if (i + 1 < o.legs.size()) name += std::to_string(i + 1);
     points.push_back({name, geo.to_lat_lon(end.x(), end.y())});
   }
   std::ostringstream gpx;
