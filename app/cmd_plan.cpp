@@ -9,7 +9,6 @@
 #include <optional>
 #include <string>
 
-#include "arguments.hpp"
 #include "calib/device_profile.hpp"
 #include "calib/navigation_calibration.hpp"
 #include "command_registry.hpp"
@@ -31,27 +30,28 @@ struct PlanOptions {
   std::filesystem::path out;
   std::optional<std::filesystem::path> diver;
   std::optional<std::filesystem::path> device;
-  bool slate = true;
+  bool no_slate = false;
   bool rehearse = false;
   RehearsalSettings rehearsal;
 };
 
-PlanOptions parse_options(const std::vector<std::string>& words) {
-  const Arguments args(words, {"out", "diver", "device", "seed", "grade"},
-                       {"rehearse", "no-slate"});
-  if (args.positional().size() != 1) throw std::invalid_argument("give exactly one PLAN.json");
-  PlanOptions o;
-  o.plan = args.positional()[0];
-  const auto out = args.value("out");
-  if (!out) throw std::invalid_argument("--out DIR is required");
-  o.out = *out;
-  if (const auto d = args.value("diver")) o.diver = *d;
-  if (const auto d = args.value("device")) o.device = *d;
-  o.slate = !args.flag("no-slate");
-  o.rehearse = args.flag("rehearse");
-  o.rehearsal.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1));
-  o.rehearsal.grade = args.value_or("grade", o.rehearsal.grade);
-  return o;
+void declare(CLI::App& app, PlanOptions& o) {
+  app.add_option("PLAN", o.plan, "the divenav-plan JSON file (docs/planner.md)")
+      ->required()
+      ->type_name("PLAN.json");
+  app.add_option("--out", o.out, "folder for plan.json, route.gpx, slate.pdf and slate.png")
+      ->required()
+      ->type_name("DIR");
+  app.add_option("--diver", o.diver, "kick calibration (`divenav calibrate-kicks`): the stride")
+      ->type_name("DIVER.json");
+  app.add_option("--device", o.device, "device profile (`divenav calibrate`): the compass error")
+      ->type_name("PROFILE.json");
+  app.add_flag("--no-slate", o.no_slate, "do not draw the slate");
+  app.add_flag("--rehearse", o.rehearse,
+               "swim the plan in the simulator, reconstruct it, report predicted vs achieved");
+  app.add_option("--seed", o.rehearsal.seed, "rehearsal: simulator seed");
+  app.add_option("--grade", o.rehearsal.grade, "rehearsal: simulated sensor grade")
+      ->check(CLI::IsMember({"ideal", "phone", "mems-good"}));
 }
 
 // The compass error a device profile leaves: what its magnetometer fit's standard errors allow.
@@ -138,8 +138,7 @@ void rehearse(const DivePlan& plan, const PlanOutcome& outcome, const PlanOption
   write_file_text(o.out / "rehearsal.csv", csv);
 }
 
-int run_plan(const std::vector<std::string>& words) {
-  const PlanOptions o = parse_options(words);
+int run_plan(const PlanOptions& o) {
   const std::string text = read_file_text(o.plan);
   const DivePlan plan = parse_dive_plan(text, o.plan.string(), o.plan.parent_path());
   std::vector<std::string> notes;
@@ -160,13 +159,14 @@ int run_plan(const std::vector<std::string>& words) {
   }
   print_summary(plan, outcome);
 #ifdef DIVENAV_HAS_UI
-  if (o.slate) {
+  if (!o.no_slate) {
     ui::write_plan_slate(o.out / "slate.pdf", o.out / "slate.png", plan, outcome);
     std::printf("slate: %s and %s\n", (o.out / "slate.pdf").string().c_str(),
                 (o.out / "slate.png").string().c_str());
   }
 #else
-  if (o.slate) std::printf("slate not drawn: this build has no window (DIVENAV_BUILD_UI=OFF)\n");
+  if (!o.no_slate)
+    std::printf("slate not drawn: this build has no window (DIVENAV_BUILD_UI=OFF)\n");
 #endif
   if (o.rehearse) rehearse(plan, outcome, o);
   std::printf("written: %s\n", (o.out / "plan.json").string().c_str());
@@ -174,11 +174,9 @@ int run_plan(const std::vector<std::string>& words) {
 }
 
 const CommandRegistration kRegistration{
-    "plan",
-    {"dive plan: compass legs with current and error ellipses, gas, decompression, slate",
-     "divenav plan PLAN.json --out DIR [--diver DIVER.json] [--device PROFILE.json] [--no-slate]"
-     " [--rehearse [--seed N] [--grade G]]",
-     run_plan}};
+    "plan", make_command("dive plan: compass legs with current and error ellipses, gas, "
+                         "decompression, slate",
+                         declare, run_plan)};
 
 }  // namespace
 }  // namespace divenav::cli

@@ -225,7 +225,7 @@ TEST(PlanCli, ProcessTakesTheStrideFromADiverProfile) {
                                   (dir / "diver.json").string() + " --out " + dir.string(),
                               &output),
             0);
-  EXPECT_NE(output.find("not both"), std::string::npos) << output;
+  EXPECT_NE(output.find("excludes"), std::string::npos) << output;
 }
 
 }  // namespace
