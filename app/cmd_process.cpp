@@ -1,4 +1,5 @@
 // divenav process: reconstructs the track of a log (docs/formats.md for the outputs).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "io/file_text.hpp"
 #include "option_helpers.hpp"
 #include "pipeline/process.hpp"
+#include "plan/diver_profile.hpp"
 #include "track/heading_comparison_io.hpp"
 #include "track/track_io.hpp"
 
@@ -31,6 +33,7 @@ struct ProcessOptions {
   std::optional<double> surface_pressure_hpa;
   std::optional<double> declination_deg;
   std::optional<std::string> stride;
+  std::optional<std::string> diver;
   std::optional<std::string> current;
   std::vector<std::string> fixes;
   std::optional<std::string> attitude;
@@ -70,6 +73,11 @@ void declare(CLI::App& app, ProcessOptions& o) {
                  "distance per kick (diver) or step (foot) in metres, with its 1-sigma "
                  "(default 5 % of M)")
       ->type_name("M[,SIGMA_M]");
+  app.add_option("--diver", o.diver,
+                 "the stride from a kick calibration (`divenav calibrate-kicks`): its spread is "
+                 "the 1-sigma, 2 % at least")
+      ->type_name("DIVER.json")
+      ->excludes("--stride");
   app.add_option("--current", o.current, "water current east and north in m/s")->type_name("E,N");
   add_repeated(app, "--fix", o.fixes,
                "a position fix at T seconds (latitude, longitude in degrees, 1-sigma in metres); "
@@ -117,6 +125,12 @@ ProcessSettings settings_from(const ProcessOptions& o) {
     const auto [value, sigma] = parse_pair(*stride, "stride");
     settings.dead_reckoning.stride_m = value;
     settings.dead_reckoning.stride_sigma_m = sigma > 0.0 ? sigma : 0.05 * value;
+    settings.stride_given = true;
+  }
+  if (const auto& diver = o.diver) {
+    const DiverProfile profile = load_diver_profile(*diver);
+    settings.dead_reckoning.stride_m = profile.stride_m;
+    settings.dead_reckoning.stride_sigma_m = std::max(profile.stride_sd_m, 0.02 * profile.stride_m);
     settings.stride_given = true;
   }
   if (const auto& current = o.current) {
