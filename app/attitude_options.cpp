@@ -18,7 +18,7 @@ std::vector<AttitudeMethod> attitude_methods_option(const Arguments& args, bool 
 
 AttitudeSettings attitude_settings_options(const Arguments& args, const SensorLog& log) {
   AttitudeSettings settings;
-  settings.strapdown.sampling = rate_sampling_for(log);
+  settings.strapdown.timing = log.sample_timing();
   settings.setup.declination_deg = args.number_or("declination", 0.0);
   if (args.value("magnetometer-lag-ms")) {
     settings.setup.magnetometer_lag_s = args.number_or("magnetometer-lag-ms", 0.0) / 1000.0;

@@ -19,13 +19,6 @@
 namespace divenav::cli {
 namespace {
 
-ModePlatform parse_platform(const std::string& name) {
-  if (name == "diver") return ModePlatform::diver;
-  if (name == "vehicle") return ModePlatform::vehicle;
-  if (name == "foot") return ModePlatform::foot;
-  throw std::invalid_argument("unknown platform '" + name + "' (known: diver, vehicle, foot)");
-}
-
 // Mean magnetometer reading of each feature frame (NaN where none sampled).
 std::vector<Eigen::Vector3d> frame_mag(const SensorLog& log, const ModeFeatures& f) {
   std::vector<Eigen::Vector3d> out(f.size(), Eigen::Vector3d::Constant(std::nan("")));
@@ -149,7 +142,7 @@ int run_analyze(const std::vector<std::string>& words) {
   SensorLog log = read_sensor_log(args.positional()[0]);
   const std::vector<std::string> notes = calibrate(log, args);
   const ModeSettings settings =
-      mode_settings_for(parse_platform(args.value_or("platform", "diver")));
+      mode_settings_for(platform_from_string(args.value_or("platform", "diver")));
   const ModeDetection detection = detect_motion_modes(log, settings);
   ModeFeatureSettings shown_settings = settings.features;
   shown_settings.causal = args.flag("causal");

@@ -1,8 +1,8 @@
 // divenav attitude LOG: the orientation of every row by one method, and the per-method headings
 // of the "Kalman comparison" view.
 //   OUT/attitude.csv   t,qw,qx,qy,qz,heading_deg,heading_sigma_deg
-//   OUT/headings.csv   t, then heading and σ of gyro, compass, complementary, linear-kf, ekf,
-//   smoother
+//   OUT/headings.csv   the comparison's headings and σ (track/heading_comparison_io.hpp, the
+//                      same file as `divenav process --headings` writes)
 #include <cstdio>
 #include <filesystem>
 
@@ -13,6 +13,7 @@
 #include "io/file_text.hpp"
 #include "io/log_reader.hpp"
 #include "io/number_format.hpp"
+#include "track/heading_comparison_io.hpp"
 
 namespace divenav::cli {
 namespace {
@@ -31,24 +32,6 @@ std::string attitude_csv(const SensorLog& log, const AttitudeEstimate& estimate)
     append_fixed(out, estimate.heading_deg[i], 3);
     out += ',';
     append_fixed(out, estimate.heading_sigma_deg[i], 3);
-    out += '\n';
-  }
-  return out;
-}
-
-std::string headings_csv(const HeadingComparison& comparison) {
-  std::string out = "t";
-  for (const HeadingSeries& series : comparison.series)
-    out += "," + series.name + "_deg," + series.name + "_sigma_deg";
-  out += '\n';
-  for (std::size_t i = 0; i < comparison.t_s.size(); ++i) {
-    append_fixed(out, comparison.t_s[i], 6);
-    for (const HeadingSeries& series : comparison.series) {
-      out += ',';
-      append_fixed(out, series.heading_deg[i], 3);
-      out += ',';
-      append_fixed(out, series.sigma_deg[i], 3);
-    }
     out += '\n';
   }
   return out;
@@ -85,7 +68,7 @@ int run_attitude(const std::vector<std::string>& words) {
     const std::filesystem::path dir(*out);
     std::filesystem::create_directories(dir);
     write_file_text(dir / "attitude.csv", attitude_csv(log, estimate));
-    write_file_text(dir / "headings.csv", headings_csv(compare_headings(log, settings)));
+    write_heading_comparison_csv(dir / "headings.csv", compare_headings(log, settings, &estimate));
     std::printf("wrote %s and %s\n", (dir / "attitude.csv").string().c_str(),
                 (dir / "headings.csv").string().c_str());
   }

@@ -11,12 +11,12 @@
 
 #include "arguments.hpp"
 #include "command_registry.hpp"
+#include "eval/circle_noise_experiment.hpp"
+#include "eval/drift_monte_carlo.hpp"
+#include "eval/scheme_convergence.hpp"
 #include "geo/earth_model.hpp"
 #include "numeric_csv.hpp"
-#include "position/circle_noise_experiment.hpp"
 #include "position/drift_model.hpp"
-#include "position/drift_monte_carlo.hpp"
-#include "position/scheme_convergence.hpp"
 
 namespace divenav::cli {
 namespace {

@@ -7,11 +7,12 @@
 #include <iostream>
 
 #include "arguments.hpp"
-#include "attitude/attitude_evaluation.hpp"
 #include "attitude_options.hpp"
 #include "calib/navigation_calibration.hpp"
 #include "command_registry.hpp"
+#include "eval/attitude_evaluation.hpp"
 #include "io/log_reader.hpp"
+#include "pipeline/attitude_stage.hpp"
 
 namespace divenav::cli {
 namespace {
@@ -56,18 +57,21 @@ int run_evaluate_attitude(const std::vector<std::string>& words) {
   if (format != "text" && format != "csv") throw std::invalid_argument("--format is text or csv");
   const std::vector<AttitudeMethod> methods = attitude_methods_option(args, true);
   SensorLog log = read_sensor_log(args.positional()[0]);
+  std::optional<double> removed_bias_sigma_radps;
   if (args.flag("calibrate")) {
     // Score what `divenav process` would estimate: the same device calibration first.
-    NavigationCalibration calibration = calibrate_for_navigation(log);
+    const NavigationCalibration calibration = calibrate_for_navigation(log);
     for (const std::string& note : calibration.calibration.report.notes)
       std::fprintf(stderr, "calibration: %s\n", note.c_str());
     if (calibration.mag_uncalibrated)
       std::fprintf(stderr, "calibration: magnetometer hard iron not estimated\n");
-    log = std::move(calibration.calibrated);
+    log = calibrated_copy(log, calibration);
+    removed_bias_sigma_radps = removed_gyro_bias_sigma_radps(calibration);
   }
   const OrientationTruth truth = read_orientation_truth(args.positional()[1]);
-  const AttitudeEvaluation evaluation =
-      evaluate_attitude(log, truth, methods, attitude_settings_options(args, log));
+  AttitudeSettings settings = attitude_settings_options(args, log);
+  settings.setup.removed_gyro_bias_sigma_radps = removed_bias_sigma_radps;
+  const AttitudeEvaluation evaluation = evaluate_attitude(log, truth, methods, settings);
   std::string trial = std::filesystem::path(args.positional()[0]).filename().string();
   for (const char* suffix : {".gz", ".csv"}) {
     if (trial.size() > std::string(suffix).size() && trial.ends_with(suffix))

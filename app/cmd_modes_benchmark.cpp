@@ -6,7 +6,7 @@
 
 #include "arguments.hpp"
 #include "command_registry.hpp"
-#include "modes/simulated_mode_score.hpp"
+#include "eval/simulated_mode_score.hpp"
 #include "seed_range.hpp"
 
 namespace divenav::cli {

@@ -1,13 +1,16 @@
 // divenav process: reconstructs the track of a log (docs/formats.md for the outputs).
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "arguments.hpp"
+#include "attitude/attitude_estimation.hpp"
 #include "command_registry.hpp"
 #include "io/file_text.hpp"
 #include "io/log_reader.hpp"
-#include "attitude/attitude_estimation.hpp"
+#include "math/rotation.hpp"
 #include "pipeline/process.hpp"
 #include "track/heading_comparison_io.hpp"
 #include "track/track_io.hpp"
@@ -74,6 +77,38 @@ ProcessSettings settings_from(const Arguments& args) {
   return settings;
 }
 
+// A foot-mounted walk's loop-closure figures (docs/benchmarks-position.md): the walks start and
+// end at the same place, so the final displacement is the error.
+void print_foot_figures(const FootTrack& track) {
+  const double path = track.horizontal_path_length_m();
+  const double error = track.final_displacement_m();
+  const Eigen::Vector3d end = track.position_m.back() - track.position_m[track.first_row];
+  const Eigen::Matrix2d p = track.covariance_en_m2.back();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> ellipse(p);
+  // Squared Mahalanobis distance of the horizontal loop-closure error under the final
+  // covariance: χ²(2), below 5.99 for 95 % of honest runs.
+  const double mahalanobis2 = end.head<2>().dot(p.ldlt().solve(end.head<2>()));
+  std::printf(
+      "stance phases: %zu; first rest %.1f s, noise %s: accel %.3g m/s^2/rtHz, gyro %.3g "
+      "deg/s/rtHz\n",
+      track.stance_phases, track.noise.rest_s, track.noise.measured ? "measured" : "defaults",
+      track.noise.accel_noise_density_mps2_per_sqrt_hz,
+      rad_to_deg(track.noise.gyro_noise_density_radps_per_sqrt_hz));
+  const Eigen::Vector3d q = track.swing_noise_density_mps2_per_sqrt_hz;
+  std::printf("swing noise (%s): %.3f horizontal, %.3f vertical m/s^2/rtHz over %zu swings\n",
+              track.swing_noise_measured ? "measured" : (q.isZero() ? "off" : "given"), q.x(),
+              q.z(), track.swings);
+  std::printf("horizontal path length: %.2f m\n", path);
+  std::printf(
+      "final displacement: %.1f mm 3-D (%.3f %% of path), %.1f mm horizontal, %.1f mm vertical\n",
+      1e3 * error, 100.0 * error / path, 1e3 * end.head<2>().norm(), 1e3 * end.z());
+  std::printf(
+      "final horizontal 1-sigma ellipse: %.1f x %.1f mm; error Mahalanobis^2 %.2f (95 %% < 5.99)\n",
+      1e3 * std::sqrt(ellipse.eigenvalues()(1)), 1e3 * std::sqrt(ellipse.eigenvalues()(0)),
+      mahalanobis2);
+  std::fflush(stdout);
+}
+
 int run_process(const std::vector<std::string>& words) {
   const Arguments args(words,
                        {"out", "platform", "water", "surface-pressure", "declination", "stride",
@@ -97,6 +132,8 @@ int run_process(const std::vector<std::string>& words) {
               << " -> " << (out / "track.csv").string() << ", "
               << (out / "summary.json").string() << "\n";
     for (const auto& warning : result.summary.warnings) std::cout << "warning: " << warning << "\n";
+    std::cout.flush();
+    if (result.position.foot) print_foot_figures(*result.position.foot);
   }
   return 0;
 }

@@ -36,9 +36,8 @@ const divenav::SensorLog& benchmark_log() {
     for (int i = 0; i < 184000; ++i) {
       const double t = i * 0.01;
       const Eigen::Quaterniond q = motion(t);
-      const Eigen::Vector3d rate = divenav::rotation_vector_from_quaternion(
-                                       motion(t - 1e-3).conjugate() * motion(t + 1e-3)) /
-                                   2e-3;
+      const Eigen::Vector3d rate =
+          divenav::log_rotation(motion(t - 1e-3).conjugate() * motion(t + 1e-3)) / 2e-3;
       out.t_s.push_back(t);
       out.gyro_radps.push_back(rate + Eigen::Vector3d(0.003, -0.002, 0.001) + noise(0.002));
       out.accel_mps2.push_back(q.conjugate() * Eigen::Vector3d(0, 0, 9.81) + noise(0.03));

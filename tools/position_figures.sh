@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every figure of docs/benchmarks-position.md: drift theory against Monte Carlo,
-# integration-scheme orders (divenav drift), and the foot-mounted loop closures with their
-# sensitivity to the method's choices (divenav foot). Usage: tools/position_figures.sh [OUT_DIR]
+# integration-scheme orders (divenav drift), and the foot-mounted loop closures
+# (divenav process --platform foot). Usage: tools/position_figures.sh [OUT_DIR]
 # Needs a build (./run.sh build) and, for the walks, ../shared/data/xio.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,19 +26,15 @@ summary() {
     END { printf "| %s | %s | %s | %s %% | %s | %s | %s | %s | %s |\n", walk, variant, d3, pct, h, v, path, major, m2 }'
 }
 echo
-echo "== divenav foot on the x-io walks (mm; path m)"
+echo "== divenav process --platform foot on the x-io walks (mm; path m)"
 echo "| walk | variant | 3-D | of path | horizontal | vertical | path | 1-sigma major | Mahalanobis^2 |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for walk in short long; do
   log="$SHARED/gait_${walk}_walk.csv.gz"
-  "$DIVENAV" foot "$log" --out "$OUT/foot_$walk" | summary "$walk" "default" 
-  "$DIVENAV" foot "$log" --margin 0 | summary "$walk" "--margin 0"
-  "$DIVENAV" foot "$log" --swing-noise 0 | summary "$walk" "--swing-noise 0"
-  "$DIVENAV" foot "$log" --margin 0 --swing-noise 0 | summary "$walk" "--margin 0 --swing-noise 0"
-  "$DIVENAV" foot "$log" --timing instantaneous | summary "$walk" "--timing instantaneous"
+  "$DIVENAV" process "$log" --platform foot --out "$OUT/foot_$walk" | summary "$walk" "default"
 done
 echo
 for walk in short long; do
-  echo "== divenav foot $SHARED/gait_${walk}_walk.csv.gz (default)"
-  "$DIVENAV" foot "$SHARED/gait_${walk}_walk.csv.gz"
+  echo "== divenav process $SHARED/gait_${walk}_walk.csv.gz --platform foot"
+  "$DIVENAV" process "$SHARED/gait_${walk}_walk.csv.gz" --platform foot --out "$OUT/foot_$walk"
 done

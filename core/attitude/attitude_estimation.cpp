@@ -75,11 +75,6 @@ void take_ekf(EkfRun run, AttitudeEstimate& estimate) {
 
 }  // namespace
 
-RateSampling rate_sampling_for(const SensorLog& log) {
-  return log.meta("sample_timing").value_or("") == "instantaneous" ? RateSampling::step_mean
-                                                                   : RateSampling::step_end;
-}
-
 std::string_view to_string(AttitudeMethod method) {
   for (const auto& [value, name] : kNames) {
     if (value == method) return name;
@@ -164,27 +159,62 @@ const HeadingSeries* HeadingComparison::find(std::string_view name) const {
   return nullptr;
 }
 
-HeadingComparison compare_headings(const SensorLog& log, const AttitudeSettings& settings) {
+namespace {
+
+// The comparison's name of a method's series ("gyro" is the strapdown integration).
+std::string_view series_name(AttitudeMethod method) {
+  return method == AttitudeMethod::strapdown ? "gyro" : to_string(method);
+}
+
+}  // namespace
+
+HeadingComparison compare_headings(const SensorLog& log, const AttitudeSettings& settings,
+                                   const AttitudeEstimate* already) {
   const AttitudeSetup setup = prepare_attitude_setup(log, settings.setup);
   HeadingComparison out;
   out.t_s = log.t_s;
   out.absolute_heading = setup.absolute_heading;
-  out.series.push_back(
-      {"gyro", headings_of(strapdown_orientation(log, setup, settings.strapdown)),
-       gyro_heading_sigma_deg(log, setup, initial_heading_sigma_deg(setup, settings))});
+  const AttitudeMethod reference = already ? already->method : kBestAttitudeMethod;
+  // A method's series: the estimate already made, or a run now.
+  const auto reuse = [&](AttitudeMethod method) { return already && already->method == method; };
+  const auto add = [&](AttitudeMethod method, const auto& run) {
+    HeadingSeries series{std::string(series_name(method)), {}, {}, method == reference};
+    if (reuse(method)) {
+      series.heading_deg = already->heading_deg;
+      series.sigma_deg = already->heading_sigma_deg;
+    } else {
+      run(series);
+    }
+    out.series.push_back(std::move(series));
+  };
+  add(AttitudeMethod::strapdown, [&](HeadingSeries& series) {
+    series.heading_deg = headings_of(strapdown_orientation(log, setup, settings.strapdown));
+    series.sigma_deg =
+        gyro_heading_sigma_deg(log, setup, initial_heading_sigma_deg(setup, settings));
+  });
+  // The linear filter gives the compass series too: it runs even when its own is reused.
   HeadingKalmanRun linear = run_heading_kalman(log, setup, settings.linear_kf);
   out.series.push_back(
       {"compass", std::move(linear.compass_heading_deg), std::move(linear.compass_sigma_deg)});
-  ComplementaryRun complementary = run_complementary(log, setup, settings.complementary);
-  out.series.push_back({"complementary", headings_of(complementary.device_to_enu),
-                        std::move(complementary.heading_sigma_deg)});
-  out.series.push_back(
-      {"linear-kf", std::move(linear.heading_deg), std::move(linear.heading_sigma_deg)});
-  EkfRun ekf = run_ekf(log, setup, settings.ekf);
-  const SmootherRun smoothed = smooth_attitude(log, setup, settings.ekf, settings.smoother);
-  out.series.push_back({"ekf", headings_of(ekf.device_to_enu), std::move(ekf.heading_sigma_deg)});
-  out.series.push_back(
-      {"smoother", headings_of(smoothed.device_to_enu), smoothed.heading_sigma_deg});
+  add(AttitudeMethod::complementary, [&](HeadingSeries& series) {
+    ComplementaryRun run = run_complementary(log, setup, settings.complementary);
+    series.heading_deg = headings_of(run.device_to_enu);
+    series.sigma_deg = std::move(run.heading_sigma_deg);
+  });
+  add(AttitudeMethod::linear_kf, [&](HeadingSeries& series) {
+    series.heading_deg = std::move(linear.heading_deg);
+    series.sigma_deg = std::move(linear.heading_sigma_deg);
+  });
+  add(AttitudeMethod::ekf, [&](HeadingSeries& series) {
+    EkfRun run = run_ekf(log, setup, settings.ekf);
+    series.heading_deg = headings_of(run.device_to_enu);
+    series.sigma_deg = std::move(run.heading_sigma_deg);
+  });
+  add(AttitudeMethod::smoother, [&](HeadingSeries& series) {
+    SmootherRun run = smooth_attitude(log, setup, settings.ekf, settings.smoother);
+    series.heading_deg = headings_of(run.device_to_enu);
+    series.sigma_deg = std::move(run.heading_sigma_deg);
+  });
   return out;
 }
 

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "attitude/attitude_estimate.hpp"
 #include "attitude/attitude_setup.hpp"
 #include "attitude/complementary_filter.hpp"
 #include "attitude/ekf_attitude.hpp"
@@ -27,19 +28,6 @@
 
 namespace divenav {
 
-enum class AttitudeMethod { strapdown, complementary, linear_kf, ekf, smoother };
-
-// The default of `divenav process`, chosen from docs/benchmarks-attitude.md.
-inline constexpr AttitudeMethod kBestAttitudeMethod = AttitudeMethod::smoother;
-
-// "strapdown", "complementary", "linear-kf", "ekf", "smoother".
-[[nodiscard]] std::string_view to_string(AttitudeMethod method);
-// The names above, and "best" for kBestAttitudeMethod; nullopt for anything else.
-[[nodiscard]] std::optional<AttitudeMethod> attitude_method_from_string(std::string_view name);
-[[nodiscard]] const std::vector<AttitudeMethod>& all_attitude_methods();
-// "strapdown, complementary, linear-kf, ekf, smoother" for usage and error messages.
-[[nodiscard]] std::string attitude_method_names();
-
 struct AttitudeSettings {
   SetupSettings setup;  // declination, measured noise figures, rest detection, magnetometer lag
   RotationStrapdownSettings strapdown;
@@ -49,51 +37,16 @@ struct AttitudeSettings {
   SmootherSettings smoother;
 };
 
-// The rate sampling a log's timing asks for: the mean of the two end rates for instantaneous
-// samples (metadata `sample_timing: instantaneous`, the simulator's), the end sample otherwise
-// (interval means, the usual IMU output).
-[[nodiscard]] RateSampling rate_sampling_for(const SensorLog& log);
-
-struct AttitudeEstimate {
-  AttitudeMethod method = kBestAttitudeMethod;
-  std::vector<Eigen::Quaterniond> device_to_enu;  // one per log row
-  std::vector<double> heading_deg;                // of device_to_enu, [0, 360) (NaN: +x vertical)
-  std::vector<double> heading_sigma_deg;          // 1-σ heading uncertainty
-
-  // Diagnostics.
-  bool absolute_heading = false;  // false: no usable magnetometer, heading 0 = initial heading
-  Eigen::Vector3d initial_gyro_bias_radps = Eigen::Vector3d::Zero();
-  // The bias the filter ends with: ekf at the last row, smoother smoothed at the first row.
-  Eigen::Vector3d final_gyro_bias_radps = Eigen::Vector3d::Zero();
-  ImuNoise noise;                         // the figures used
-  std::optional<RestRows> rest;        // first rest segment
-  FieldReference reference;               // gravity and field the tests compare with
-  MagnetometerLag magnetometer_lag;       // compensated magnetometer delay
-  std::vector<unsigned char> accel_used;  // per row; empty for strapdown
-  std::vector<unsigned char> mag_used;    // per row; empty for strapdown
-  std::vector<std::string> warnings;
-};
-
 // Throws std::invalid_argument for a log with fewer than two rows or no accelerometer sample
 // at its start.
 [[nodiscard]] AttitudeEstimate estimate_attitude(const SensorLog& log, AttitudeMethod method,
                                                  const AttitudeSettings& settings = {});
 
-// One heading series of the "Kalman comparison" view.
-struct HeadingSeries {
-  std::string name;  // "gyro", "compass", "complementary", "linear-kf", "ekf", "smoother"
-  std::vector<double> heading_deg;  // per row; NaN where the method has none (compass disturbed)
-  std::vector<double> sigma_deg;
-};
-
-struct HeadingComparison {
-  std::vector<double> t_s;
-  bool absolute_heading = false;
-  std::vector<HeadingSeries> series;  // in the order of the names above
-  [[nodiscard]] const HeadingSeries* find(std::string_view name) const;
-};
-
+// Every method's heading on `log`. `already`, when given, is an estimate of one of the methods
+// on this same log with these settings (the pipeline's own run): its series is taken as it is,
+// not computed a second time, and marked as the reference.
 [[nodiscard]] HeadingComparison compare_headings(const SensorLog& log,
-                                                 const AttitudeSettings& settings = {});
+                                                 const AttitudeSettings& settings = {},
+                                                 const AttitudeEstimate* already = nullptr);
 
 }  // namespace divenav

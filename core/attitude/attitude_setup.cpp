@@ -96,7 +96,9 @@ AttitudeSetup prepare_attitude_setup(const SensorLog& log, const SetupSettings& 
     setup.warnings.push_back("no rest segment: default noise figures used (" +
                              describe(setup.noise) + ")");
   }
-  if (setup.rest) {
+  if (settings.removed_gyro_bias_sigma_radps) {
+    setup.gyro_bias_sigma_radps = std::max(*settings.removed_gyro_bias_sigma_radps, 1e-5);
+  } else if (setup.rest) {
     set_bias_from_rest(log, *setup.rest, setup);
   } else {
     setup.gyro_bias_sigma_radps = kUnknownBiasSigmaRadps;

@@ -29,6 +29,10 @@ struct SetupSettings {
   // (magnetometer_lag.hpp), a value = use it (0 switches the compensation off).
   std::optional<double> magnetometer_lag_s;
   MagnetometerLagSettings lag;
+  // The gyro bias was already removed (the pipeline's device calibration, estimated once over
+  // every rest of the log): the setup starts from a zero residual bias with this 1σ (rad/s)
+  // instead of estimating it again on the first rest.
+  std::optional<double> removed_gyro_bias_sigma_radps;
 };
 
 // Move-only: `gyro_radps` views either the log's column (nothing to hold: no copy, which

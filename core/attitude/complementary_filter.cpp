@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "attitude/magnetometer_lag.hpp"
-#include "attitude/rotation_series.hpp"
 #include "attitude/strapdown.hpp"
 #include "attitude/vector_correction.hpp"
 #include "geo/earth_model.hpp"

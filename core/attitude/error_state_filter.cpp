@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "attitude/smoother_tape.hpp"
-#include "attitude/strapdown.hpp"
 #include "math/rotation.hpp"
 
 namespace divenav {

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "attitude/rotation_series.hpp"
+#include "math/rotation.hpp"
 
 namespace divenav {
 

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "attitude/rest_segment.hpp"
+#include "geo/earth_model.hpp"
 #include "io/sensor_log.hpp"
 
 namespace divenav {
@@ -16,7 +17,7 @@ namespace divenav {
 struct FieldReference {
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();  // mean specific force over the rest
   Eigen::Vector3d mag_body_uT = Eigen::Vector3d::Zero();  // mean field (NaN without magnetometer)
-  double gravity_mps2 = 9.81;
+  double gravity_mps2 = kStandardGravity_mps2;            // replaced by the rest's measured |a|
   double field_uT = 0.0;  // 0 when the log has no magnetometer
   double dip_deg = 0.0;   // positive when the field points below the horizon (northern hemisphere)
   [[nodiscard]] bool has_field() const { return field_uT > 0.0; }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "attitude/rotation_series.hpp"
+#include "math/rotation.hpp"
 
 namespace divenav {
 namespace {

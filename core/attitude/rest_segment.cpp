@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "geo/earth_model.hpp"
+
 namespace divenav {
 namespace {
-
-constexpr double kNominalGravityMps2 = 9.81;
 
 // Running sums of one window's present samples.
 struct WindowStats {
@@ -41,7 +41,7 @@ struct WindowStats {
     const double gyro_limit = s.gyro_std_radps * s.gyro_std_radps;
     return gyro_var.maxCoeff() < gyro_limit && gyro_mean.norm() < s.gyro_mean_radps &&
            accel_var < s.accel_norm_std_mps2 * s.accel_norm_std_mps2 &&
-           std::abs(accel_mean - kNominalGravityMps2) < s.accel_norm_offset_mps2;
+           std::abs(accel_mean - kStandardGravity_mps2) < s.accel_norm_offset_mps2;
   }
 };
 

@@ -16,7 +16,7 @@ struct RestDetectionSettings {
   double gyro_std_radps = 0.02;         // per-axis standard deviation of the rate in a window
   double gyro_mean_radps = 0.1;         // |mean rate| bound: a bias larger than this is motion
   double accel_norm_std_mps2 = 0.15;    // standard deviation of |a| in a window
-  double accel_norm_offset_mps2 = 0.6;  // | mean |a| - 9.81 | bound (tolerates scale errors)
+  double accel_norm_offset_mps2 = 0.6;  // | mean |a| - standard g | bound (tolerates scale errors)
 };
 
 struct RestRows {

@@ -4,8 +4,6 @@
 
 #include "attitude/complementary_filter.hpp"
 #include "attitude/magnetometer_lag.hpp"
-#include "attitude/rotation_series.hpp"
-
 #include "math/rotation.hpp"
 
 namespace divenav {

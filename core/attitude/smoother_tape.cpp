@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "attitude/strapdown.hpp"
+#include "math/rotation.hpp"
 
 namespace divenav {
 

@@ -2,15 +2,9 @@
 
 #include <cmath>
 
-#include "attitude/rotation_series.hpp"
+#include "math/rotation.hpp"
 
 namespace divenav {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
 
 Eigen::Matrix3d woodman_rotation_update(const Eigen::Matrix3d& device_to_enu,
                                         const Eigen::Vector3d& rate_radps, double dt_s) {
@@ -39,8 +33,8 @@ Eigen::Quaterniond quaternion_exponential_update(const Eigen::Quaterniond& devic
 namespace {
 
 Eigen::Vector3d step_rate(const std::vector<Eigen::Vector3d>& rate, std::size_t i,
-                          RateSampling sampling) {
-  return sampling == RateSampling::step_end ? rate[i] : 0.5 * (rate[i - 1] + rate[i]);
+                          SampleTiming timing) {
+  return timing == SampleTiming::interval_mean ? rate[i] : 0.5 * (rate[i - 1] + rate[i]);
 }
 
 // One Newton step towards the nearest rotation: C ← C·(3I − CᵀC)/2.
@@ -61,10 +55,16 @@ std::vector<Eigen::Quaterniond> integrate_rates(const std::vector<double>& t_s,
   Eigen::Matrix3d matrix = initial.normalized().toRotationMatrix();
   for (std::size_t i = 1; i < t_s.size(); ++i) {
     const double dt_s = t_s[i] - t_s[i - 1];
-    const Eigen::Vector3d rate = step_rate(rate_radps, i, settings.sampling);
-    if (settings.scheme == StrapdownScheme::quaternion) {
-      out.push_back(quaternion_exponential_update(out.back(), rate, dt_s));
+    if (settings.scheme == StrapdownScheme::quaternion && !settings.coning) {
+      out.push_back(
+          quaternion_exponential_update(out.back(), step_rate(rate_radps, i, settings.timing), dt_s));
+    } else if (settings.scheme == StrapdownScheme::quaternion) {
+      // Body rates act on the device side: q(t+h) = q(t) ⊗ exp(Δθ) (seed App. B).
+      out.push_back(
+          (out.back() * rotation_increment(rate_radps[i - 1], rate_radps[i], dt_s, settings.timing))
+              .normalized());
     } else {
+      const Eigen::Vector3d rate = step_rate(rate_radps, i, settings.timing);
       matrix = reorthonormalised(woodman_rotation_update(matrix, rate, dt_s));
       out.emplace_back(matrix);
     }

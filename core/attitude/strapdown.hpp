@@ -10,10 +10,9 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-namespace divenav {
+#include "math/sample_timing.hpp"
 
-// [v]×: the matrix of the cross product v × ·.
-[[nodiscard]] Eigen::Matrix3d skew(const Eigen::Vector3d& v);
+namespace divenav {
 
 // Woodman's update of a device -> ENU rotation matrix by the body rate `rate_radps` held for
 // `dt_s`. The small-angle branch uses the series of the two coefficients.
@@ -27,13 +26,16 @@ namespace divenav {
 
 enum class StrapdownScheme { rotation_matrix, quaternion };
 
-// Which rate the step from row i-1 to row i uses: the sample of row i (what a real-time filter
-// has; the convention of Madgwick, Mahony and VQF), or the mean of rows i-1 and i.
-enum class RateSampling { step_end, step_mean };
-
+// What a rate sample stands for decides the rate a step from row i-1 to row i uses
+// (math/sample_timing.hpp): an interval mean is the sample of row i (what a real-time filter
+// has; the convention of Madgwick, Mahony and VQF), an instantaneous sample the mean of rows i-1
+// and i. With `coning` the quaternion scheme adds the two-sample coning term (h²/12 ω₀ × ω₁,
+// rotation_increment): the position experiments' strapdown (seed §4.3) uses it; the attitude
+// methods do not (it assumes a smoothly varying rate and costs 0.03° on BROAD's strapdown).
 struct RotationStrapdownSettings {
   StrapdownScheme scheme = StrapdownScheme::quaternion;
-  RateSampling sampling = RateSampling::step_end;
+  SampleTiming timing = SampleTiming::interval_mean;
+  bool coning = false;
 };
 
 // Integrates the rates row by row from `initial` (the orientation at row 0). `rate_radps` must

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "attitude/rotation_series.hpp"
+#include "math/rotation.hpp"
 
 namespace divenav {
 

@@ -150,21 +150,6 @@ CalibrationReport read_report(const nlohmann::json& json) {
   return out;
 }
 
-// Byte offset -> 1-based line and column of the JSON text.
-std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::size_t offset) {
-  std::size_t line = 1;
-  std::size_t column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
 }  // namespace
 
 nlohmann::json device_profile_json(const DeviceCalibration& c) {

@@ -51,7 +51,7 @@ void take_magnetometer_part(DeviceCalibration& into, const DeviceCalibration& fr
 }  // namespace
 
 NavigationCalibration calibrate_for_navigation(const SensorLog& log) {
-  NavigationCalibration out{log, calibrate_device(log, navigation_calibration_settings()), false};
+  NavigationCalibration out{calibrate_device(log, navigation_calibration_settings()), false};
   if (log.has_mag() && !out.calibration.estimated.mag_hard_iron) {
     const DeviceCalibration last = calibrate_device(log, last_resort_mag_settings());
     if (last.estimated.mag_hard_iron) {
@@ -67,12 +67,17 @@ NavigationCalibration calibrate_for_navigation(const SensorLog& log) {
       out.calibration.report.notes.push_back(note.str());
     }
   }
-  if (out.calibration.estimated.any()) apply_calibration(out.calibrated, out.calibration);
   out.mag_uncalibrated = log.has_mag() && !out.calibration.estimated.mag_hard_iron;
   if (out.calibration.estimated.mag_hard_iron) {
     out.compass_heading_sigma_deg = compass_heading_sigma_deg(
         out.calibration.report.mag, out.calibration.estimated.mag_soft_iron);
   }
+  return out;
+}
+
+SensorLog calibrated_copy(const SensorLog& log, const NavigationCalibration& calibration) {
+  SensorLog out = log;
+  if (calibration.calibration.estimated.any()) apply_calibration(out, calibration.calibration);
   return out;
 }
 

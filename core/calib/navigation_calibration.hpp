@@ -18,8 +18,9 @@ namespace divenav {
 // by `compass_heading_sigma_deg`, never hidden.
 [[nodiscard]] CalibrationSettings last_resort_mag_settings();
 
+// What the log supports, not applied: the pipeline applies it to its sample grid
+// (pipeline/sample_grid.hpp) as it gathers the rows, so the log is never copied whole.
 struct NavigationCalibration {
-  SensorLog calibrated;  // the input with `calibration` applied (a copy: the input is untouched)
   DeviceCalibration calibration;
   // The log has a magnetometer but no hard iron could be estimated: its compass may be off by
   // tens of degrees.
@@ -42,5 +43,10 @@ inline constexpr double kMagSigmaUnderstatement = 3.0;
 // rests and surface figure-eight); what the data cannot support stays uncorrected and is named
 // in calibration.report.notes.
 [[nodiscard]] NavigationCalibration calibrate_for_navigation(const SensorLog& log);
+
+// A copy of the whole log with the calibration applied (when it estimated anything), for the
+// commands that score a method on every row of a log against its truth.
+[[nodiscard]] SensorLog calibrated_copy(const SensorLog& log,
+                                        const NavigationCalibration& calibration);
 
 }  // namespace divenav

@@ -5,6 +5,10 @@
 
 namespace divenav {
 
+// The conventional standard gravity (CGPM 1901): only for nominal bounds that must not depend on
+// the site (a rest test's tolerance), never for navigation, which takes normal_gravity_mps2.
+inline constexpr double kStandardGravity_mps2 = 9.80665;
+
 // Magnitude of normal gravity (m/s²) at geodetic latitude `lat_deg` and height `height_m`.
 [[nodiscard]] double normal_gravity_mps2(double lat_deg, double height_m = 0.0);
 

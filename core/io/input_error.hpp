@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace divenav {
 
@@ -20,6 +22,10 @@ class InputError : public std::runtime_error {
   std::size_t line_;
   std::size_t column_;
 };
+
+// 1-based line and column of a byte offset into `text` (a parser's error position), for messages.
+[[nodiscard]] std::pair<std::size_t, std::size_t> line_column(std::string_view text,
+                                                              std::size_t offset);
 
 // "FILE:LINE:COLUMN: text" — shared by errors and warnings so both point at the same place.
 [[nodiscard]] std::string format_location(const std::string& file, std::size_t line,

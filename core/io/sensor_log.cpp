@@ -14,6 +14,11 @@ double SensorLog::median_interval_s() const {
   return *middle;
 }
 
+SampleTiming SensorLog::sample_timing() const {
+  return meta("sample_timing").value_or("") == "instantaneous" ? SampleTiming::instantaneous
+                                                               : SampleTiming::interval_mean;
+}
+
 std::optional<std::string> SensorLog::meta(const std::string& key) const {
   const auto found = metadata.find(key);
   if (found == metadata.end()) return std::nullopt;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "math/sample_timing.hpp"
+
 namespace divenav {
 
 // A GPS position taken at the surface (`# fix:` line of the native format).
@@ -43,6 +45,9 @@ struct SensorLog {
   // Median sample interval of the rows (s); 0 for fewer than two rows.
   [[nodiscard]] double median_interval_s() const;
   [[nodiscard]] std::optional<std::string> meta(const std::string& key) const;
+  // What the IMU readings stand for: instantaneous values when the metadata says
+  // `sample_timing: instantaneous` (the simulator's), interval means otherwise (the usual IMU).
+  [[nodiscard]] SampleTiming sample_timing() const;
 };
 
 [[nodiscard]] bool is_missing(double value);

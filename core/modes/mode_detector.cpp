@@ -210,22 +210,10 @@ std::vector<MotionMode> frames_to_rows(const ModeFeatures& f,
 
 }  // namespace
 
-std::string_view to_string(ModePlatform platform) {
-  switch (platform) {
-    case ModePlatform::diver:
-      return "diver";
-    case ModePlatform::vehicle:
-      return "vehicle";
-    case ModePlatform::foot:
-      return "foot";
-  }
-  return "diver";
-}
-
-ModeSettings mode_settings_for(ModePlatform platform) {
+ModeSettings mode_settings_for(Platform platform) {
   ModeSettings settings;
   settings.platform = platform;
-  if (platform == ModePlatform::vehicle) {
+  if (platform == Platform::vehicle) {
     settings.min_kick_s = 0.4;
     settings.min_glide_s = 1.0;
     settings.min_rest_s = 1.0;
@@ -247,7 +235,7 @@ ModeDetection detect_motion_modes(const SensorLog& log, const ModeSettings& sett
     return out;
   }
   std::vector<MotionMode> labels;
-  if (settings.platform == ModePlatform::vehicle) {
+  if (settings.platform == Platform::vehicle) {
     labels = vehicle_labels(f, settings);  // no band-passed feature: no long transient
     enforce_minimum_durations(f, settings, labels);
     out.kicks = push_cycles(f, labels);
@@ -255,7 +243,7 @@ ModeDetection detect_motion_modes(const SensorLog& log, const ModeSettings& sett
     labels = first_labels(f, settings);
     refine_kick_edges(f, settings, labels);
     hold_over_transients(f, labels);
-    if (settings.platform == ModePlatform::diver) diver_glides(f, settings, labels);
+    if (settings.platform == Platform::diver) diver_glides(f, settings, labels);
     enforce_minimum_durations(f, settings, labels);
     out.kicks = detect_kick_cycles(f, labels, settings.cycles);
   }

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "io/platform.hpp"
 #include "io/sensor_log.hpp"
 #include "modes/kick_cycles.hpp"
 #include "modes/mode_features.hpp"
@@ -23,14 +24,8 @@
 
 namespace divenav {
 
-// What carries the device: the same words mean slightly different motions (§3 of the seed:
-// on land, pushes of a board are kicks and rolling is a glide).
-enum class ModePlatform { diver, vehicle, foot };
-
-[[nodiscard]] std::string_view to_string(ModePlatform platform);
-
 struct ModeSettings {
-  ModePlatform platform = ModePlatform::diver;
+  Platform platform = Platform::diver;
   ModeFeatureSettings features;
   double unknown_tilt_deg = 15.0;
   double kick_on_mps2 = 0.13;   // accel_activity to enter kick
@@ -61,7 +56,7 @@ struct ModeSettings {
 
 // The defaults above are the diver's; these are the ones of each platform (shorter minimum
 // durations for a board's 0.8 s pushes).
-[[nodiscard]] ModeSettings mode_settings_for(ModePlatform platform);
+[[nodiscard]] ModeSettings mode_settings_for(Platform platform);
 
 struct ModeDetection {
   std::vector<MotionMode> mode_per_row;    // one per log row

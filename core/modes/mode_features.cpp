@@ -82,7 +82,7 @@ std::vector<Eigen::Vector3d> gravity_pass(const std::vector<Eigen::Vector3d>& ac
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = backward ? n - 1 - k : k;
     const Eigen::Vector3d turn = (backward ? dt : -dt) * gyro[i];
-    g = quaternion_from_rotation_vector(turn) * g;
+    g = exp_rotation(turn) * g;
     g += gain * (accel[i] - g);
     out[i] = g;
   }

@@ -60,4 +60,20 @@ DepthEstimate depth_from_pressure(const std::vector<double>& t_s,
   return estimate;
 }
 
+DepthEstimate estimate_depth(const SensorLog& rows, const DepthSettings& settings) {
+  DepthEstimate estimate;
+  if (rows.has_depth()) {
+    estimate.depth_m = rows.depth_m;
+    estimate.from_depth_column = true;
+    return estimate;
+  }
+  if (!rows.has_pressure()) {
+    estimate.not_estimated.push_back("depth: the log has no pressure or depth column");
+    return estimate;
+  }
+  estimate = depth_from_pressure(rows.t_s, rows.pressure_hpa, settings);
+  for (auto& w : estimate.warnings) w = rows.source + ": " + w;
+  return estimate;
+}
+
 }  // namespace divenav

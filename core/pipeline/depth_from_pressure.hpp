@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geo/earth_model.hpp"
+#include "io/sensor_log.hpp"
 
 namespace divenav {
 
@@ -18,15 +19,21 @@ struct DepthSettings {
 };
 
 struct DepthEstimate {
-  std::vector<double> depth_m;  // NaN where no pressure
+  std::vector<double> depth_m;  // NaN where no pressure; empty when the log has neither column
   double surface_pressure_hpa = 0.0;
   double depth_sigma_m = 0.0;   // 1σ from the surface-pressure estimate and sensor noise
+  bool from_depth_column = false;  // the log's own depth column, taken as it is (σ unknown: 0)
   std::vector<std::string> warnings;
+  std::vector<std::string> not_estimated;
 };
 
 // `pressure_hpa` is on the processing grid (NaN = unknown).
 [[nodiscard]] DepthEstimate depth_from_pressure(const std::vector<double>& t_s,
                                                 const std::vector<double>& pressure_hpa,
                                                 const DepthSettings& settings);
+
+// The depth stage: the rows' own depth column when they have one, else depth from their pressure;
+// without either, an empty estimate that says so. Warnings name `rows.source`.
+[[nodiscard]] DepthEstimate estimate_depth(const SensorLog& rows, const DepthSettings& settings);
 
 }  // namespace divenav

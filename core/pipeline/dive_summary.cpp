@@ -56,6 +56,11 @@ std::string summary_json(const DiveSummary& s) {
                            {"sigma_east", s.current_sigma_en_mps->x()},
                            {"sigma_north", s.current_sigma_en_mps->y()}};
   }
+  if (s.heading_bias_deg) {
+    json["heading_bias_deg"] = {{"value", *s.heading_bias_deg},
+                                {"sigma", s.heading_bias_sigma_deg.value_or(0.0)}};
+  }
+  if (s.depth_sigma_m) json["depth_sigma_m"] = *s.depth_sigma_m;
   return json.dump(2) + "\n";
 }
 

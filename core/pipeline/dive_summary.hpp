@@ -25,6 +25,10 @@ struct DiveSummary {
   std::optional<double> stride_sigma_m;
   std::optional<Eigen::Vector2d> current_en_mps;
   std::optional<Eigen::Vector2d> current_sigma_en_mps;
+  // The dead reckoning's heading bias (rotation of the compass track onto the fixes), smoothed.
+  std::optional<double> heading_bias_deg;
+  std::optional<double> heading_bias_sigma_deg;
+  std::optional<double> depth_sigma_m;  // 1σ of depth from pressure (surface pressure, noise)
   std::vector<std::string> warnings;
   std::vector<std::string> not_estimated;  // e.g. "depth: the log has no pressure sensor"
 };

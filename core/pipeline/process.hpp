@@ -1,53 +1,46 @@
 #pragma once
-// `divenav process`: a log in, a track and a summary out. The stages are separate functions so
-// each can be replaced by a better method without touching the others:
-//   gather IMU rows → depth from pressure → gyro bias at rest → attitude → motion modes and
-//   kicks → position (diver: kick-speed dead reckoning + fixes, smoothed; vehicle: strapdown;
-//   foot: strapdown with zero-velocity updates) → georeference.
+// `divenav process`: a log in, a track and a summary out, stage by stage (docs/architecture.md
+// has the picture). Every stage takes the shared sample grid and returns its own result:
+//   calibrate (calib/navigation_calibration)  → NavigationCalibration
+//   grid      (pipeline/sample_grid)          → SampleGrid: the calibrated IMU rows, one indexing
+//   site      (pipeline/site)                 → Site: fixes, local frame, gravity
+//   depth     (pipeline/depth_from_pressure)  → DepthEstimate
+//   attitude  (pipeline/attitude_stage)       → AttitudeStageResult: orientation, heading σ
+//   modes     (modes/mode_detector)           → ModeDetection: features, modes, kick cycles
+//   position  (pipeline/position_stage)       → PositionStageResult: dead reckoning, strapdown
+//                                               or foot track
+//   track     (pipeline/track_assembly)       → Track; then the summary (pipeline/dive_summary)
+// ProcessResult keeps every stage's result, so nothing downstream (the CLI, the window)
+// computes any of it again.
 #include <atomic>
-#include <functional>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include <memory>
 
-#include "geo/earth_model.hpp"
+#include "attitude/attitude_estimate.hpp"
+#include "calib/navigation_calibration.hpp"
 #include "io/sensor_log.hpp"
+#include "modes/mode_detector.hpp"
+#include "pipeline/attitude_stage.hpp"
+#include "pipeline/depth_from_pressure.hpp"
 #include "pipeline/dive_summary.hpp"
-#include "position/diver_dead_reckoning.hpp"
+#include "pipeline/position_stage.hpp"
+#include "pipeline/process_settings.hpp"
+#include "pipeline/site.hpp"
 #include "track/track.hpp"
 
 namespace divenav {
 
-// From attitude/attitude_estimation.hpp, kept out of this header (it pulls in OpenCV).
-enum class AttitudeMethod;
-struct HeadingComparison;
-
-enum class Platform { diver, foot, vehicle };
-[[nodiscard]] Platform platform_from_string(const std::string& name);  // throws invalid_argument
-[[nodiscard]] std::string to_string(Platform platform);
-
-struct ProcessSettings {
-  Platform platform = Platform::diver;
-  Water water = Water::sea;
-  std::optional<double> surface_pressure_hpa;
-  std::optional<double> declination_deg;  // magnetic → true north; unknown = magnetic headings
-  DeadReckoningSettings dead_reckoning;
-  bool stride_given = false;
-  bool current_given = false;
-  std::vector<SurfaceFix> extra_fixes;  // --fix, besides the log's own `# fix:` lines
-  std::optional<AttitudeMethod> attitude_method;  // default: kBestAttitudeMethod
-  bool compare_headings = false;  // also run every attitude method for the comparison view
-};
-
-// Called with a fraction in [0, 1] and the stage's name; may be called from a worker thread.
-using ProgressCallback = std::function<void(double fraction, const std::string& stage)>;
-
 struct ProcessResult {
-  Track track;
+  Track track;  // one row per grid row
   DiveSummary summary;
-  std::shared_ptr<const HeadingComparison> headings;  // when ProcessSettings::compare_headings
+  NavigationCalibration calibration;  // what was applied to the grid
+  Site site;
+  DepthEstimate depth;           // with its σ
+  AttitudeStageResult attitude;  // per row: orientation, heading, heading σ
+  ModeDetection modes;           // per row modes, kick cycles, the features they were found on
+  PositionStageResult position;  // the platform's dead-reckoning states
+  // Every attitude method's heading, when ProcessSettings::compare_headings (=
+  // attitude.comparison).
+  std::shared_ptr<const HeadingComparison> headings;
 };
 
 // Throws InputError for a log that cannot be processed; ProcessCancelled when `cancel` is set.

@@ -11,21 +11,6 @@ namespace {
 
 using nlohmann::json;
 
-// 1-based line and column of a byte offset, for messages.
-std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size_t offset) {
-  std::size_t line = 1;
-  std::size_t column = 1;
-  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
 double number(const json& object, const char* key, const std::string& source) {
   const auto found = object.find(key);
   if (found == object.end() || !found->is_number()) {
@@ -81,6 +66,11 @@ DiveSummary from_json(const json& j, const std::string& source) {
     s.current_sigma_en_mps = Eigen::Vector2d(number(*found, "sigma_east", source),
                                              number(*found, "sigma_north", source));
   }
+  if (const auto found = j.find("heading_bias_deg"); found != j.end()) {
+    s.heading_bias_deg = number(*found, "value", source);
+    s.heading_bias_sigma_deg = number(*found, "sigma", source);
+  }
+  if (j.contains("depth_sigma_m")) s.depth_sigma_m = number(j, "depth_sigma_m", source);
   s.warnings = words(j, "warnings");
   s.not_estimated = words(j, "not_estimated");
   return s;

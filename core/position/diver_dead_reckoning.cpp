@@ -173,6 +173,26 @@ double heading_offset_from_fixes(const DeadReckoningInput& input, const std::vec
 
 }  // namespace
 
+double heading_bias_prior_deg(const DeadReckoningInput& input) {
+  std::vector<double> sigmas;
+  sigmas.reserve(input.heading_sigma_deg.size());
+  for (const double s : input.heading_sigma_deg) {
+    if (!std::isnan(s)) sigmas.push_back(s);
+  }
+  double prior_deg = 0.0;
+  if (!sigmas.empty()) {
+    const auto middle = sigmas.begin() + static_cast<std::ptrdiff_t>(sigmas.size() / 2);
+    std::nth_element(sigmas.begin(), middle, sigmas.end());
+    prior_deg = *middle;
+  }
+  // The attitude filter's σ knows its noise, not an uncalibrated compass's hard iron: a few
+  // tens of µT against a ~20 µT horizontal field bends headings by up to ~45°.
+  if (input.compass_uncalibrated) prior_deg = std::max(prior_deg, kUncalibratedCompassSigma_deg);
+  // Nor does it know how well the compass was calibrated: the fit's standard errors do.
+  if (input.heading_absolute) prior_deg = std::hypot(prior_deg, input.compass_sigma_deg);
+  return prior_deg;
+}
+
 DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
                                      const DeadReckoningSettings& settings) {
   DeadReckoningResult result;
@@ -185,7 +205,8 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
   p.block<2, 2>(kCurrentEast, kCurrentEast) =
       std::pow(settings.current_sigma_mps, 2) * Eigen::Matrix2d::Identity();
   p(kStride, kStride) = settings.stride_sigma_m * settings.stride_sigma_m;
-  double bias_sigma_rad = deg_to_rad(input.heading_sigma_deg);
+  result.heading_bias_prior_sigma_deg = heading_bias_prior_deg(input);
+  double bias_sigma_rad = deg_to_rad(result.heading_bias_prior_sigma_deg);
   if (!input.fixes.empty()) {
     // The frame's origin is the first fix; the start is wherever the fixes say.
     p.block<2, 2>(kEast, kEast) = std::pow(kUnknownPositionSigma_m, 2) * Eigen::Matrix2d::Identity();

@@ -24,8 +24,19 @@ struct DeadReckoningInput {
   std::vector<double> speed_per_stride;   // s⁻¹, from the kick speed model
   std::vector<LocalFix> fixes;            // in the local ENU frame
   bool heading_absolute = true;           // false without a magnetometer
-  double heading_sigma_deg = 5.0;         // bias-like heading error of the attitude estimate
+  // Per row: the attitude method's 1σ heading error. The filter's heading-bias state is one
+  // slowly varying error for the whole dive; its prior σ is the median of these (a typical
+  // row's), combined with the compass calibration's σ below (see heading_bias_prior_deg).
+  std::vector<double> heading_sigma_deg;
+  double compass_sigma_deg = 0.0;     // what the magnetometer correction may leave, 1σ
+  bool compass_uncalibrated = false;  // hard iron unknown: the compass may be off by tens of °
 };
+
+// The heading-bias prior (1σ, degrees) the filter starts from, from the input's σ: the median
+// per-row σ (at least kUncalibratedCompassSigma_deg when the compass kept its hard iron), then
+// combined with the compass calibration's σ when headings are absolute.
+inline constexpr double kUncalibratedCompassSigma_deg = 25.0;
+[[nodiscard]] double heading_bias_prior_deg(const DeadReckoningInput& input);
 
 struct DeadReckoningSettings {
   double stride_m = 0.85;          // prior distance per kick cycle
@@ -48,7 +59,8 @@ struct DeadReckoningResult {
   double stride_sigma_m = 0.0;
   Eigen::Vector2d current_en_mps = Eigen::Vector2d::Zero();
   Eigen::Matrix2d current_cov = Eigen::Matrix2d::Zero();
-  double heading_bias_deg = 0.0;
+  double heading_bias_prior_sigma_deg = 0.0;  // heading_bias_prior_deg of the input
+  double heading_bias_deg = 0.0;              // smoothed, at the start of the dive
   double heading_bias_sigma_deg = 0.0;
   std::vector<std::string> warnings;
 };

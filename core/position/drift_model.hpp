@@ -3,7 +3,7 @@
 // budget. Accelerometer white noise (seed §4.2 and Appendix A), the gravity leak of an unaided
 // tilt random walk (seed §4.1, Figure 9), and — extending what the seed left open (§4.2.4) —
 // gyro noise and bias turned into heading error and, at swimming speed v, into position error.
-// Every formula here is checked against a Monte Carlo (position/drift_monte_carlo.hpp).
+// Every formula here is checked against a Monte Carlo (eval/drift_monte_carlo.hpp).
 #include <cstddef>
 
 namespace divenav {

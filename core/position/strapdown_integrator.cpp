@@ -60,24 +60,4 @@ StrapdownTrack integrate_strapdown(const std::vector<double>& t_s,
   return track;
 }
 
-std::vector<Eigen::Quaterniond> integrate_gyro_attitude(
-    const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& gyro_radps,
-    const Eigen::Quaterniond& initial_device_to_enu, SampleTiming timing) {
-  check_series(t_s, gyro_radps.size(), "gyro");
-  std::vector<Eigen::Quaterniond> attitude;
-  if (t_s.empty()) return attitude;
-  attitude.reserve(t_s.size());
-  attitude.push_back(initial_device_to_enu.normalized());
-  Eigen::Vector3d rate = is_missing(gyro_radps[0]) ? Eigen::Vector3d::Zero() : gyro_radps[0];
-  for (std::size_t i = 1; i < t_s.size(); ++i) {
-    const Eigen::Vector3d previous = rate;
-    if (!is_missing(gyro_radps[i])) rate = gyro_radps[i];
-    // Body rates act on the device side: q(t+h) = q(t) ⊗ exp(Δθ) (seed App. B).
-    attitude.push_back(
-        (attitude.back() * rotation_increment(previous, rate, t_s[i] - t_s[i - 1], timing))
-            .normalized());
-  }
-  return attitude;
-}
-
 }  // namespace divenav

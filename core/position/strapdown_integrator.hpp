@@ -8,8 +8,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "math/sample_timing.hpp"
 #include "position/integration_scheme.hpp"
-#include "position/sample_timing.hpp"
 
 namespace divenav {
 
@@ -34,13 +34,5 @@ struct StrapdownTrack {
     const std::vector<Eigen::Vector3d>& specific_force_mps2,
     const Eigen::Vector3d& initial_velocity_mps, const Eigen::Vector3d& initial_position_m,
     const StrapdownSettings& settings = {});
-
-// Attitude by integrating body rates, interval by interval, with position/sample_timing.hpp's
-// second-order rotation increment (exact for constant rates). NaN rates hold the last valid
-// rate. Same length checks as above.
-[[nodiscard]] std::vector<Eigen::Quaterniond> integrate_gyro_attitude(
-    const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& gyro_radps,
-    const Eigen::Quaterniond& initial_device_to_enu,
-    SampleTiming timing = SampleTiming::interval_mean);
 
 }  // namespace divenav

@@ -1,19 +1,13 @@
 #include "position/zupt_kalman_filter.hpp"
 
 #include "math/rotation.hpp"
-#include "position/sample_timing.hpp"
+#include "math/sample_timing.hpp"
 
 namespace divenav {
 namespace {
 
 // Error-state blocks.
 constexpr int kPos = 0, kVel = 3, kAtt = 6, kAccBias = 9, kGyroBias = 12;
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
 
 }  // namespace
 
@@ -55,7 +49,7 @@ void ZuptKalmanFilter::predict(double dt_s, const Eigen::Vector3d& specific_forc
     has_previous_sample_ = true;
     return;
   }
-  // Second order, with readings used as what they stand for (position/sample_timing.hpp).
+  // Second order, with readings used as what they stand for (math/sample_timing.hpp).
   const Eigen::Vector3d rate = corrected_rate_radps(gyro_radps);
   const Eigen::Vector3d force = corrected_specific_force_mps2(specific_force_mps2);
   const Eigen::Quaterniond start = attitude_;
@@ -116,7 +110,7 @@ void ZuptKalmanFilter::correct(const Eigen::Matrix<double, 3, kStates>& h,
 void ZuptKalmanFilter::inject(const Eigen::Matrix<double, kStates, 1>& error) {
   position_m_ += error.segment<3>(kPos);
   velocity_mps_ += error.segment<3>(kVel);
-  attitude_ = (quaternion_from_rotation_vector(error.segment<3>(kAtt)) * attitude_).normalized();
+  attitude_ = (exp_rotation(error.segment<3>(kAtt)) * attitude_).normalized();
   accel_bias_mps2_ += error.segment<3>(kAccBias);
   gyro_bias_radps_ += error.segment<3>(kGyroBias);
 }

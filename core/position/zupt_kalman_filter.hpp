@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "position/sample_timing.hpp"
+#include "math/sample_timing.hpp"
 
 namespace divenav {
 

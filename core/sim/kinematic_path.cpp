@@ -40,7 +40,7 @@ Eigen::Vector3d body_rate_at_node(const KinematicPath& path, std::size_t k) {
   const std::size_t lo = k == 0 ? 0 : k - 1;
   const std::size_t hi = std::min(k + 1, path.size() - 1);
   const Eigen::Quaterniond delta = path.device_to_enu[lo].conjugate() * path.device_to_enu[hi];
-  return rotation_vector_from_quaternion(delta) / (path.step_s * static_cast<double>(hi - lo));
+  return log_rotation(delta) / (path.step_s * static_cast<double>(hi - lo));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// `divenav drift` and `divenav foot` end to end: exit codes, printed figures, CSV files.
+// `divenav drift` and `divenav process --platform foot` end to end: exit codes, printed figures,
+// CSV files.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -55,8 +56,9 @@ TEST(PositionCli, DriftRejectsBadOptions) {
 
 TEST(PositionCli, FootNamesAMissingFile) {
   std::string output;
-  EXPECT_EQ(test::run_divenav("foot /no/such/walk.csv", &output), 1) << output;
+  EXPECT_EQ(test::run_divenav("process /no/such/walk.csv --platform foot", &output), 1) << output;
   EXPECT_NE(output.find("/no/such/walk.csv"), std::string::npos) << output;
+  // The former `divenav foot` is gone: `process --platform foot` prints its figures.
   EXPECT_EQ(test::run_divenav("foot", &output), 2) << output;
 }
 
@@ -64,12 +66,14 @@ TEST(PositionCli, FootTracksTheRealShortWalk) {
   DIVENAV_REQUIRE_SHARED(path, "xio/gait_short_walk.csv.gz");
   const auto dir = test::scratch_dir("foot_cli");
   std::string output;
-  ASSERT_EQ(test::run_divenav("foot '" + path.string() + "' --out '" + dir.string() + "'", &output),
-            0)
+  ASSERT_EQ(
+      test::run_divenav(
+          "process '" + path.string() + "' --platform foot --out '" + dir.string() + "'", &output),
+      0)
       << output;
   EXPECT_NE(output.find("final displacement"), std::string::npos) << output;
-  EXPECT_EQ(first_line(dir / "foot_track.csv").rfind("t_s,east_m,north_m,up_m", 0), 0u);
-  EXPECT_GT(line_count(dir / "foot_track.csv"), 16000u);
+  EXPECT_NE(output.find("stance phases"), std::string::npos) << output;
+  EXPECT_GT(line_count(dir / "track.csv"), 16000u);
 }
 
 }  // namespace

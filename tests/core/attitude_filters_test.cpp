@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "attitude/attitude_estimation.hpp"
-#include "attitude/attitude_evaluation.hpp"
 #include "attitude/rest_segment.hpp"
+#include "eval/attitude_evaluation.hpp"
 #include "math/rotation.hpp"
 #include "support/synthetic_attitude_imu.hpp"
 

@@ -21,15 +21,17 @@ std::vector<double> times(double duration_s, double dt_s) {
   return t;
 }
 
-const RotationStrapdownSettings kQuaternion{StrapdownScheme::quaternion, RateSampling::step_end};
-const RotationStrapdownSettings kMatrix{StrapdownScheme::rotation_matrix, RateSampling::step_end};
+const RotationStrapdownSettings kQuaternion{StrapdownScheme::quaternion,
+                                            SampleTiming::interval_mean};
+const RotationStrapdownSettings kMatrix{StrapdownScheme::rotation_matrix,
+                                        SampleTiming::interval_mean};
 
 TEST(AttitudeStrapdown, ConstantRateIsExactForBothSchemes) {
   const Eigen::Vector3d rate(0.3, -0.2, 0.5);
   const std::vector<double> t = times(4.0, 0.01);
   const std::vector<Eigen::Vector3d> rates(t.size(), rate);
   const Eigen::Quaterniond start = attitude_from_heading_pitch_roll(40.0, 10.0, -5.0);
-  const Eigen::Quaterniond exact = start * quaternion_from_rotation_vector(rate * 4.0);
+  const Eigen::Quaterniond exact = start * exp_rotation(rate * 4.0);
   for (const auto& settings : {kQuaternion, kMatrix}) {
     const auto q = integrate_rates(t, rates, start, settings);
     EXPECT_LT(angle_between_deg(q.back(), exact), 1e-9);
@@ -120,8 +122,9 @@ TEST(AttitudeStrapdown, OneRateSamplePerStepIsFirstOrder) {
 }
 
 TEST(AttitudeStrapdown, MeanOfTheStepsRatesIsSecondOrder) {
-  EXPECT_NEAR(fitted_order({StrapdownScheme::quaternion, RateSampling::step_mean}), 2.0, 0.1);
-  EXPECT_NEAR(fitted_order({StrapdownScheme::rotation_matrix, RateSampling::step_mean}), 2.0, 0.1);
+  EXPECT_NEAR(fitted_order({StrapdownScheme::quaternion, SampleTiming::instantaneous}), 2.0, 0.1);
+  EXPECT_NEAR(fitted_order({StrapdownScheme::rotation_matrix, SampleTiming::instantaneous}), 2.0,
+              0.1);
 }
 
 TEST(AttitudeStrapdown, HeldRatesRepeatThePreviousSample) {

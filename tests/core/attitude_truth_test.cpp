@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "attitude/orientation_error.hpp"
-#include "attitude/orientation_truth.hpp"
+#include "eval/orientation_error.hpp"
+#include "eval/orientation_truth.hpp"
 #include "io/input_error.hpp"
 #include "math/rotation.hpp"
 

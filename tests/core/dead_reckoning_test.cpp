@@ -37,7 +37,7 @@ TEST(DeadReckoning, ExactWithoutNoiseAndKnownStride) {
   settings.stride_m = 0.9;
   settings.stride_sigma_m = 0.0;
   settings.current_sigma_mps = 0.0;
-  input.heading_sigma_deg = 0.0;
+  input.heading_sigma_deg.assign(input.t_s.size(), 0.0);
   const DeadReckoningResult result = reconstruct_dive(input, settings);
   EXPECT_NEAR(result.position_en_m.back().x(), 90.0, 1e-9);  // 100 s × 0.9 m/s
   EXPECT_NEAR(result.position_en_m.back().y(), 0.0, 1e-9);
@@ -62,7 +62,7 @@ TEST(DeadReckoning, TwoFixesRecoverStrideAndCurrentDirectionally) {
     }
   }
   input.fixes = {{0.0, {0.0, 0.0}, 1.0}, {400.0, position, 1.0}};
-  input.heading_sigma_deg = 1.0;
+  input.heading_sigma_deg.assign(input.t_s.size(), 1.0);
   DeadReckoningSettings settings;
   settings.stride_m = 0.8;
   const DeadReckoningResult result = reconstruct_dive(input, settings);
@@ -87,18 +87,19 @@ TEST(DeadReckoning, EllipsesCoverTheTruthAsOftenAsTheySay) {
   std::size_t checked = 0;
   for (int run = 0; run < 40; ++run) {
     DeadReckoningInput input = legs_input(1200.0, random);
-    input.heading_sigma_deg = 4.0;
+    const double heading_sigma_deg = 4.0;
+    input.heading_sigma_deg.assign(input.t_s.size(), heading_sigma_deg);
     const double stride = settings.stride_m + settings.stride_sigma_m * normal(random);
     const Eigen::Vector2d current =
         settings.current_sigma_mps * Eigen::Vector2d(normal(random), normal(random));
-    double bias = input.heading_sigma_deg * M_PI / 180.0 * normal(random);
+    double bias = heading_sigma_deg * M_PI / 180.0 * normal(random);
     const double tau = settings.heading_bias_time_constant_s;
     std::vector<Eigen::Vector2d> truth{Eigen::Vector2d::Zero()};
     for (std::size_t i = 1; i < input.t_s.size(); ++i) {
       const double dt = input.t_s[i] - input.t_s[i - 1];
       const double phi = std::exp(-dt / tau);
-      bias = phi * bias +
-             std::sqrt(1 - phi * phi) * input.heading_sigma_deg * M_PI / 180.0 * normal(random);
+      bias =
+          phi * bias + std::sqrt(1 - phi * phi) * heading_sigma_deg * M_PI / 180.0 * normal(random);
       const double rad = input.heading_deg[i] * M_PI / 180.0 + bias;
       const Eigen::Vector2d noise = settings.speed_noise_mps_per_rthz * std::sqrt(dt) *
                                     Eigen::Vector2d(normal(random), normal(random));

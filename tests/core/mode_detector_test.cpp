@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "eval/mode_evaluation.hpp"
+#include "eval/simulated_mode_score.hpp"
 #include "math/rotation.hpp"
-#include "modes/mode_evaluation.hpp"
-#include "modes/simulated_mode_score.hpp"
 #include "support/synthetic_imu.hpp"
 
 namespace divenav {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "attitude/attitude_evaluation.hpp"
+#include "eval/attitude_evaluation.hpp"
 #include "math/rotation.hpp"
 #include "sim/simulator.hpp"
 
@@ -38,7 +38,7 @@ OrientationTruth truth_of(const Simulation& sim) {
 double smoother_heading_rmse_deg(const SensorLog& log, const Simulation& sim) {
   AttitudeSettings settings;
   settings.setup.declination_deg = sim.settings.field.declination_deg;
-  settings.strapdown.sampling = rate_sampling_for(log);
+  settings.strapdown.timing = log.sample_timing();
   const AttitudeEvaluation evaluation =
       evaluate_attitude(log, truth_of(sim), {AttitudeMethod::smoother}, settings);
   return evaluation.scores.front().rmse.heading_deg;
@@ -49,12 +49,13 @@ TEST(NavigationCalibration, MakesTheSimulatedCompassUsableAndLeavesTheInputAlone
   const NavigationCalibration calibration = calibrate_for_navigation(sim.log);
   EXPECT_TRUE(calibration.calibration.estimated.mag_hard_iron);
   EXPECT_FALSE(calibration.mag_uncalibrated);
-  EXPECT_TRUE(calibration.calibrated.meta("calibration").has_value());
+  EXPECT_TRUE(calibrated_copy(sim.log, calibration).meta("calibration").has_value());
   EXPECT_FALSE(sim.log.meta("calibration").has_value());
   // The drawn hard iron turns the uncorrected compass by degrees; after the figure-eight fit the
   // heading is within the mems-good grade's fraction of a degree.
   const double raw_deg = smoother_heading_rmse_deg(sim.log, sim);
-  const double calibrated_deg = smoother_heading_rmse_deg(calibration.calibrated, sim);
+  const double calibrated_deg =
+      smoother_heading_rmse_deg(calibrated_copy(sim.log, calibration), sim);
   EXPECT_GT(raw_deg, 2.0);
   EXPECT_LT(calibrated_deg, 1.0);
 }
@@ -66,11 +67,11 @@ TEST(NavigationCalibration, AcceptsLooserMagnetometerFitsThanADeviceProfile) {
   EXPECT_GT(navigation.mag.max_soft_iron_sigma, strict.mag.max_soft_iron_sigma);
 }
 
-TEST(NavigationCalibration, RateSamplingFollowsTheLogTiming) {
+TEST(NavigationCalibration, SampleTimingFollowsTheLogMetadata) {
   SensorLog log;
-  EXPECT_EQ(rate_sampling_for(log), RateSampling::step_end);  // interval means, the usual IMU
+  EXPECT_EQ(log.sample_timing(), SampleTiming::interval_mean);  // the usual IMU
   log.metadata["sample_timing"] = "instantaneous";            // the simulator's
-  EXPECT_EQ(rate_sampling_for(log), RateSampling::step_mean);
+  EXPECT_EQ(log.sample_timing(), SampleTiming::instantaneous);
 }
 
 }  // namespace
@@ -113,7 +114,8 @@ TEST(NavigationCalibration, FallsBackToALastResortFitAndSaysHowUncertainItIs) {
     noted |= note.find("last-resort") != std::string::npos;
   EXPECT_TRUE(noted);
   const double raw_deg = smoother_heading_rmse_deg(sim.log, sim);
-  const double calibrated_deg = smoother_heading_rmse_deg(calibration.calibrated, sim);
+  const double calibrated_deg =
+      smoother_heading_rmse_deg(calibrated_copy(sim.log, calibration), sim);
   std::printf("phone seed 1: heading RMSE raw %.2f°, last-resort %.2f°, claimed compass σ %.2f°\n",
               raw_deg, calibrated_deg, calibration.compass_heading_sigma_deg);
   EXPECT_LT(calibrated_deg, raw_deg / 3.0);

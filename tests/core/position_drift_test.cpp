@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "eval/circle_noise_experiment.hpp"
+#include "eval/drift_monte_carlo.hpp"
 #include "geo/earth_model.hpp"
 #include "math/rotation.hpp"
-#include "position/circle_noise_experiment.hpp"
 #include "position/drift_model.hpp"
-#include "position/drift_monte_carlo.hpp"
 
 namespace divenav {
 namespace {

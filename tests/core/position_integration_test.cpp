@@ -6,11 +6,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "attitude/strapdown.hpp"
+#include "eval/scheme_convergence.hpp"
 #include "geo/earth_model.hpp"
 #include "math/rotation.hpp"
+#include "math/sample_timing.hpp"
 #include "position/integration_scheme.hpp"
-#include "position/sample_timing.hpp"
-#include "position/scheme_convergence.hpp"
 #include "position/strapdown_integrator.hpp"
 
 namespace divenav {
@@ -164,7 +165,9 @@ Eigen::Quaterniond tumbling_attitude(double step, SampleTiming timing, bool mean
     t.push_back(k * step);
     rate.push_back(means && k > 0 ? mean_rate(k * step, step) : tumbling_rate(k * step));
   }
-  return integrate_gyro_attitude(t, rate, Eigen::Quaterniond::Identity(), timing).back();
+  return integrate_rates(t, rate, Eigen::Quaterniond::Identity(),
+                         {StrapdownScheme::quaternion, timing, true})
+      .back();
 }
 
 TEST(PositionIntegration, SampleTimingMustMatchTheSensorForSecondOrder) {
@@ -172,8 +175,7 @@ TEST(PositionIntegration, SampleTimingMustMatchTheSensorForSecondOrder) {
   const Eigen::Quaterniond truth =
       tumbling_attitude(0.005 / 64.0, SampleTiming::instantaneous, false);
   auto error = [&](double h, SampleTiming timing, bool means) {
-    return rotation_vector_from_quaternion(tumbling_attitude(h, timing, means) * truth.conjugate())
-        .norm();
+    return log_rotation(tumbling_attitude(h, timing, means) * truth.conjugate()).norm();
   };
   std::vector<double> matched_inst, matched_mean, mismatched;
   for (const double h : steps) {

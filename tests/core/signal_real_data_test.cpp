@@ -75,7 +75,7 @@ TEST(SignalRealData, BroadRestMatchesTheOpticalMovingFlag) {
     const Agreement s = agreement(moving, static_row);
     EXPECT_GT(s.still_found, 0.9) << trial;
     EXPECT_LT(s.moving_flagged, 0.002) << trial;
-    const ModeDetection modes = detect_motion_modes(log, mode_settings_for(ModePlatform::foot));
+    const ModeDetection modes = detect_motion_modes(log, mode_settings_for(Platform::foot));
     std::vector<bool> rest_mode(log.size());
     for (std::size_t i = 0; i < log.size(); ++i)
       rest_mode[i] = modes.mode_per_row[i] == MotionMode::rest;
@@ -99,7 +99,7 @@ TEST(SignalRealData, XioWalkStrides) {
   for (const auto& [path, strides, period_s] :
        {std::tuple{short_walk, 15.5, 1.18}, std::tuple{long_walk, 36.5, 1.21}}) {
     const ModeDetection modes =
-        detect_motion_modes(read_sensor_log(path), mode_settings_for(ModePlatform::foot));
+        detect_motion_modes(read_sensor_log(path), mode_settings_for(Platform::foot));
     EXPECT_NEAR(static_cast<double>(modes.kicks.size()), strides, 2.0) << path;
     std::printf("%s: %zu stride cycles\n", path.filename().c_str(), modes.kicks.size());
     std::vector<double> periods;

@@ -67,10 +67,9 @@ SyntheticAttitudeImu make_synthetic_attitude_imu(const SyntheticAttitudeSettings
   for (std::size_t i = 0; i < rows; ++i) {
     const double t = static_cast<double>(i) * dt;
     const Eigen::Quaterniond q = synthetic_attitude_orientation(s, t);
-    const Eigen::Vector3d rate =
-        rotation_vector_from_quaternion(synthetic_attitude_orientation(s, t - h).conjugate() *
-                                        synthetic_attitude_orientation(s, t + h)) /
-        (2.0 * h);
+    const Eigen::Vector3d rate = log_rotation(synthetic_attitude_orientation(s, t - h).conjugate() *
+                                              synthetic_attitude_orientation(s, t + h)) /
+                                 (2.0 * h);
     const double e = envelope(s, t);
     const Eigen::Vector3d external =
         e * s.external_accel_mps2 *

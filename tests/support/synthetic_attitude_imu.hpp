@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "attitude/orientation_truth.hpp"
+#include "eval/orientation_truth.hpp"
 #include "io/sensor_log.hpp"
 
 namespace divenav::test {

@@ -31,7 +31,7 @@ void SyntheticImu::step(const Eigen::Vector3d& accel_enu_mps2, const Eigen::Vect
                           noise(errors_.mag_noise_uT));
   }
   const double dt = 1.0 / rate_hz_;
-  attitude_ = (attitude_ * quaternion_from_rotation_vector(rate_radps * dt)).normalized();
+  attitude_ = (attitude_ * exp_rotation(rate_radps * dt)).normalized();
   t_s_ += dt;
 }
 

@@ -8,7 +8,6 @@
 #include <fstream>
 
 #include "support/image_compare.hpp"
-#include "support/run_command.hpp"
 #include "support/synthetic_dive.hpp"
 #include "support/test_paths.hpp"
 #include "track/track_io.hpp"
@@ -52,7 +51,7 @@ INSTANTIATE_TEST_SUITE_P(EveryView, RenderBaseline,
 
 // `divenav ARGS` with DISPLAY removed from its environment, as on a server without X.
 int run_without_display(const std::string& arguments, std::string* output) {
-  return test::run_divenav_with_prefix("env -u DISPLAY", arguments, output);
+  return test::run_divenav(arguments, output, "env -u DISPLAY");
 }
 
 TEST(RenderCommand, TwoDimensionalViewsNeedNoDisplayAndTheThreeDimensionalOneSaysWhatItNeeds) {

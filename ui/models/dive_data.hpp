@@ -27,6 +27,7 @@ struct MethodHeading {
   std::shared_ptr<const std::vector<double>> t_s;  // shared: six series of 720,000 samples
   std::vector<double> heading_deg;                 // [0, 360), NaN where the method has none
   std::vector<double> sigma_deg;                   // 1-sigma; empty when the method gives none
+  bool reference = false;  // the pipeline's own method: the others are drawn against it
 };
 
 // One processed signal (e.g. a band-passed accelerometer axis), for the signals view.

@@ -93,8 +93,7 @@ DiveData track_from_text(const std::filesystem::path& path, const std::string& t
 
 }  // namespace
 
-std::vector<SignalSeries> seed_signals(const SensorLog& log) {
-  const ModeFeatures f = compute_mode_features(log);
+std::vector<SignalSeries> seed_signals(const ModeFeatures& f) {
   if (f.size() == 0) return {};
   const auto masked = [&](auto value_of) {
     std::vector<double> out(f.size());
@@ -143,7 +142,7 @@ std::vector<MethodHeading> method_headings(const HeadingComparison& comparison) 
   std::vector<MethodHeading> out;
   for (const divenav::HeadingSeries& series : comparison.series) {
     out.push_back({method_label(series.name), HeadingRole::method, t_s, series.heading_deg,
-                   series.sigma_deg});
+                   series.sigma_deg, series.reference});
   }
   return out;
 }
@@ -165,6 +164,7 @@ DiveData dive_from_log(std::shared_ptr<const SensorLog> log, const ProcessSettin
     data.headings = method_headings(*result.headings);
     data.headings_absolute = result.headings->absolute_heading;
   }
+  data.filtered_signals = seed_signals(result.modes.features);
   data.log = std::move(log);
   return data;
 }
@@ -175,7 +175,8 @@ LogHeadings headings_of_log(const SensorLog& log, const ProcessSettings& setting
   with_comparison.compare_headings = true;
   const ProcessResult result = process_log(log, with_comparison, {}, cancel);
   if (!result.headings) return {};
-  return {method_headings(*result.headings), result.headings->absolute_heading};
+  return {method_headings(*result.headings), result.headings->absolute_heading,
+          seed_signals(result.modes.features)};
 }
 
 std::string method_label(const std::string& name) {
@@ -283,8 +284,6 @@ void complete_dive_data(DiveData& data) {
                              data.truth->heading_deg,
                              {}});
   }
-  data.filtered_signals.clear();
-  if (data.log) data.filtered_signals = seed_signals(*data.log);
 }
 
 }  // namespace divenav::ui

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "models/dive_data.hpp"
+#include "modes/mode_features.hpp"
 
 namespace divenav::ui {
 
@@ -44,10 +45,12 @@ struct DemoInputs {
                                      const std::atomic<bool>* cancel);
 
 // Every attitude method's heading for a log (the pipeline's comparison run), e.g. to restore a
-// session's comparison view; `absolute` says whether a magnetometer fixed north.
+// session's comparison view; `absolute` says whether a magnetometer fixed north. The same run's
+// filtered signals come with it.
 struct LogHeadings {
   std::vector<MethodHeading> headings;
   bool absolute = true;
+  std::vector<SignalSeries> filtered_signals;  // seed_signals of the run's mode features
 };
 [[nodiscard]] LogHeadings headings_of_log(const SensorLog& log, const ProcessSettings& settings,
                                           const std::atomic<bool>* cancel = nullptr);
@@ -55,16 +58,17 @@ struct LogHeadings {
 // The orientation suite's method names ("gyro", "linear-kf", ...) as the view shows them.
 [[nodiscard]] std::string method_label(const std::string& name);
 
-// The seed's filtered signals of a log (§3, Figures 4–7): each accelerometer axis and the
-// magnitude band-passed 0.5–4 Hz, and the magnitude low-passed 0.5 Hz, zero phase, with the
-// frames that depend on the filters' edge padding left out.
-[[nodiscard]] std::vector<SignalSeries> seed_signals(const SensorLog& log);
+// The seed's filtered signals (§3, Figures 4–7) from the pipeline's mode features (computed on
+// the calibrated grid, ProcessResult::modes): each accelerometer axis and the magnitude
+// band-passed 0.5–4 Hz, and the magnitude low-passed 0.5 Hz, zero phase, with the frames that
+// depend on the filters' edge padding left out.
+[[nodiscard]] std::vector<SignalSeries> seed_signals(const ModeFeatures& features);
 
 // A simulator's truth.csv beside an input file (a simulated dive's folder), or null.
 [[nodiscard]] std::shared_ptr<const Track> truth_beside(const std::filesystem::path& input);
 
-// Everything derived from the track and log that the views share (fast ascents, headings,
-// signals, notes). Idempotent.
+// Everything derived from the track that the views share (fast ascents, headings, notes); the
+// signals come from the pipeline's run (dive_from_log). Idempotent.
 void complete_dive_data(DiveData& data);
 
 }  // namespace divenav::ui

@@ -130,16 +130,6 @@ ViewState read_view(const json& j) {
   return v;
 }
 
-std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size_t offset) {
-  std::size_t line = 1;
-  std::size_t column = 1;
-  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
-    column = text[i] == '\n' ? 1 : column + 1;
-    if (text[i] == '\n') ++line;
-  }
-  return {line, column};
-}
-
 // The raw log again, for the signals view; a note instead when it has moved or changed.
 void reattach_log(DiveData& data, const std::filesystem::path& session_path,
                   const std::string& relative) {
@@ -266,6 +256,7 @@ DiveData read_session_text(std::string_view text, const std::filesystem::path& p
       LogHeadings headings = headings_of_log(*data.log, data.settings, cancel);
       data.headings = std::move(headings.headings);
       data.headings_absolute = headings.absolute;
+      data.filtered_signals = std::move(headings.filtered_signals);
     }
   } catch (const json::exception& error) {
     throw InputError(source, 0, 0, std::string("unexpected session content: ") + error.what());

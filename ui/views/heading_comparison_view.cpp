@@ -31,8 +31,8 @@ std::vector<double> unwrapped_near(const std::vector<double>& heading_deg, doubl
   return out;
 }
 
-bool is_smoother(const MethodHeading& h) {
-  return h.role == HeadingRole::method && h.label.rfind("smoother", 0) == 0;
+bool is_reference(const MethodHeading& h) {
+  return h.role == HeadingRole::method && h.reference;
 }
 
 std::vector<double> band_edge(const std::vector<double>& centre, const std::vector<double>& sigma,
@@ -88,7 +88,7 @@ void HeadingComparisonView::on_document_changed() {
   int preferred = -1;
   for (const MethodHeading& h : data.headings) {
     if (h.sigma_deg.empty()) continue;
-    if (is_smoother(h) || (preferred < 0 && h.role == HeadingRole::track))
+    if (is_reference(h) || (preferred < 0 && h.role == HeadingRole::track))
       preferred = band_box_->count();
     band_box_->addItem(QString::fromStdString(h.label));
   }
@@ -114,7 +114,7 @@ void HeadingComparisonView::rebuild() {
   const bool against_truth = reference != nullptr;
   if (!reference) {
     for (const MethodHeading& h : data.headings) {
-      if (is_smoother(h)) reference = &h;
+      if (is_reference(h)) reference = &h;
     }
   }
 

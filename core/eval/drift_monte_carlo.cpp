@@ -1,4 +1,4 @@
-#include "position/drift_monte_carlo.hpp"
+#include "eval/drift_monte_carlo.hpp"
 
 #include <cmath>
 #include <random>

@@ -1,4 +1,4 @@
-#include "attitude/orientation_truth.hpp"
+#include "eval/orientation_truth.hpp"
 
 #include <array>
 #include <cmath>

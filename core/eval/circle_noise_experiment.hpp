@@ -1,5 +1,5 @@
 #pragma once
-// The seed's §4.1 experiment (its Figure 9): the circular motion of position/circular_motion.hpp
+// The seed's §4.1 experiment (its Figure 9): the circular motion of eval/circular_motion.hpp
 // dead-reckoned by full strapdown (gyro-integrated attitude, then velocity and position) under
 // four noise regimes — none, accelerometer white noise only, gyro white noise only, both — to
 // show which sensor's noise dominates the position error. Monte Carlo RMS error against the
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "position/circular_motion.hpp"
+#include "eval/circular_motion.hpp"
 #include "position/integration_scheme.hpp"
 
 namespace divenav {

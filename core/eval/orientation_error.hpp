@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "attitude/orientation_truth.hpp"
+#include "eval/orientation_truth.hpp"
 
 namespace divenav {
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "attitude/attitude_estimation.hpp"
-#include "attitude/orientation_error.hpp"
-#include "attitude/orientation_truth.hpp"
+#include "eval/orientation_error.hpp"
+#include "eval/orientation_truth.hpp"
 #include "io/sensor_log.hpp"
 
 namespace divenav {

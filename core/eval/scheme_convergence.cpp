@@ -1,9 +1,10 @@
-#include "position/scheme_convergence.hpp"
+#include "eval/scheme_convergence.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "attitude/strapdown.hpp"
 #include "geo/earth_model.hpp"
 
 namespace divenav {
@@ -13,7 +14,8 @@ StrapdownTrack integrate_circle(const CircularMotion& motion, double step_s, dou
   const double gravity = normal_gravity_mps2(settings.latitude_deg, settings.height_m);
   const CircleSamples samples = sample_circle(motion, step_s, duration_s, gravity);
   const auto attitude =
-      integrate_gyro_attitude(samples.t_s, samples.gyro_radps, motion.device_to_enu(0.0));
+      integrate_rates(samples.t_s, samples.gyro_radps, motion.device_to_enu(0.0),
+                      {StrapdownScheme::quaternion, SampleTiming::interval_mean, true});
   return integrate_strapdown(samples.t_s, attitude, samples.specific_force_mps2,
                              motion.velocity_mps(0.0), motion.position_m(0.0), settings);
 }

@@ -4,7 +4,7 @@
 // the errors (least-squares slope of log error against log step).
 #include <vector>
 
-#include "position/circular_motion.hpp"
+#include "eval/circular_motion.hpp"
 #include "position/strapdown_integrator.hpp"
 
 namespace divenav {

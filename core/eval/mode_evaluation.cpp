@@ -1,4 +1,4 @@
-#include "modes/mode_evaluation.hpp"
+#include "eval/mode_evaluation.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "position/circular_motion.hpp"
+#include "eval/circular_motion.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "pipeline/imu_rows.hpp"
+#include "pipeline/sample_grid.hpp"
 
 #include <cmath>
 #include <limits>
@@ -36,48 +36,56 @@ std::vector<double> pick(const std::vector<double>& column, const std::vector<st
   return out;
 }
 
-// Holds the last magnetometer sample (a slower magnetometer's reading stays valid until the next).
-std::vector<Eigen::Vector3d> held_mag(const SensorLog& log, const std::vector<std::size_t>& rows) {
+// The latest magnetometer sample in the log rows since the previous grid row (NaN when none):
+// each sample is used once, so a filter never fuses one reading twice.
+std::vector<Eigen::Vector3d> latest_mag(const SensorLog& log,
+                                        const std::vector<std::size_t>& rows) {
   std::vector<Eigen::Vector3d> out;
   out.reserve(rows.size());
-  Eigen::Vector3d last = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const Eigen::Vector3d none = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::size_t next_row = 0;
   for (const std::size_t row : rows) {
+    Eigen::Vector3d latest = none;
     for (; next_row <= row; ++next_row) {
-      if (!log.mag_uT[next_row].hasNaN()) last = log.mag_uT[next_row];
+      if (!log.mag_uT[next_row].hasNaN()) latest = log.mag_uT[next_row];
     }
-    out.push_back(last);
+    out.push_back(latest);
   }
   return out;
 }
 
 }  // namespace
 
-ImuRows gather_imu_rows(const SensorLog& log) {
-  ImuRows rows;
-  rows.log_row.reserve(log.size());
+SampleGrid make_sample_grid(const SensorLog& log, const DeviceCalibration& calibration) {
+  SampleGrid grid;
+  SensorLog& rows = grid.samples;
+  rows.source = log.source;
+  rows.metadata = log.metadata;
+  grid.log_row.reserve(log.size());
   rows.t_s.reserve(log.size());
   rows.accel_mps2.reserve(log.size());
   rows.gyro_radps.reserve(log.size());
   for (std::size_t i = 0; i < log.size(); ++i) {
     if (log.accel_mps2[i].hasNaN() || log.gyro_radps[i].hasNaN()) continue;
-    rows.log_row.push_back(i);
+    grid.log_row.push_back(i);
     rows.t_s.push_back(log.t_s[i]);
     rows.accel_mps2.push_back(log.accel_mps2[i]);
     rows.gyro_radps.push_back(log.gyro_radps[i]);
   }
   if (rows.size() < 2) {
-    throw InputError(log.source, 0, 0, "fewer than two rows with both accelerometer and gyroscope samples");
+    throw InputError(log.source, 0, 0,
+                     "fewer than two rows with both accelerometer and gyroscope samples");
   }
-  if (log.has_mag()) rows.mag_uT = held_mag(log, rows.log_row);
+  if (log.has_mag()) rows.mag_uT = latest_mag(log, grid.log_row);
   constexpr double kMaxInterpolationGap_s = 5.0;
   const auto onto_grid = [&](const std::vector<double>& column) {
-    return pick(interpolate_samples(log.t_s, column, kMaxInterpolationGap_s), rows.log_row);
+    return pick(interpolate_samples(log.t_s, column, kMaxInterpolationGap_s), grid.log_row);
   };
   if (log.has_pressure()) rows.pressure_hpa = onto_grid(log.pressure_hpa);
   if (log.has_depth()) rows.depth_m = onto_grid(log.depth_m);
   if (log.has_temperature()) rows.temp_c = onto_grid(log.temp_c);
-  return rows;
+  if (calibration.estimated.any()) apply_calibration(rows, calibration);
+  return grid;
 }
 
 }  // namespace divenav

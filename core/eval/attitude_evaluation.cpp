@@ -1,4 +1,4 @@
-#include "attitude/attitude_evaluation.hpp"
+#include "eval/attitude_evaluation.hpp"
 
 #include <cmath>
 
@@ -25,9 +25,7 @@ double rate_mismatch(const SensorLog& log, const OrientationTruth& truth, int sh
     const double dt_s = truth.t_s[a + 1] - truth.t_s[a];
     if (!(dt_s > 0.0)) continue;
     const Eigen::Vector3d rate =
-        rotation_vector_from_quaternion(truth.device_to_enu[a].conjugate() *
-                                        truth.device_to_enu[a + 1]) /
-        dt_s;
+        log_rotation(truth.device_to_enu[a].conjugate() * truth.device_to_enu[a + 1]) / dt_s;
     sum += (rate - 0.5 * (log.gyro_radps[g] + log.gyro_radps[g + 1])).squaredNorm();
     ++count;
   }

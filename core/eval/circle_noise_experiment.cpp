@@ -1,9 +1,10 @@
-#include "position/circle_noise_experiment.hpp"
+#include "eval/circle_noise_experiment.hpp"
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
+#include "attitude/strapdown.hpp"
 #include "geo/earth_model.hpp"
 #include "math/rotation.hpp"
 #include "position/drift_model.hpp"
@@ -70,8 +71,9 @@ std::vector<CircleNoiseRegime> simulate_circle_noise(const CircleNoiseSettings& 
       const CircleSamples samples =
           noisy_samples(perfect, regime.accel_noise_density_mps2_per_sqrt_hz,
                         regime.gyro_noise_density_dps_per_sqrt_hz, settings.step_s, random);
-      const auto attitude = integrate_gyro_attitude(samples.t_s, samples.gyro_radps,
-                                                    settings.motion.device_to_enu(0.0));
+      const auto attitude =
+          integrate_rates(samples.t_s, samples.gyro_radps, settings.motion.device_to_enu(0.0),
+                          {StrapdownScheme::quaternion, SampleTiming::interval_mean, true});
       const auto track = integrate_strapdown(samples.t_s, attitude, samples.specific_force_mps2,
                                              settings.motion.velocity_mps(0.0),
                                              settings.motion.position_m(0.0), strapdown);

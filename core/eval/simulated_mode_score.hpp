@@ -3,7 +3,7 @@
 // `divenav process` does (gyro and accelerometer from rest), detect with the settings of the
 // scenario's platform, compare with the truth. Truth kicks: the simulator's cycle counter for a
 // diver, the number of pushes for a board.
-#include "modes/mode_evaluation.hpp"
+#include "eval/mode_evaluation.hpp"
 #include "sim/simulator.hpp"
 
 namespace divenav {

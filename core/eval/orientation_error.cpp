@@ -1,4 +1,4 @@
-#include "attitude/orientation_error.hpp"
+#include "eval/orientation_error.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "position/sample_timing.hpp"
+#include "math/sample_timing.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -25,7 +25,7 @@ Eigen::Quaterniond rotation_increment(const Eigen::Vector3d& rate_start_radps,
   const Eigen::Vector3d mean_rate = timing == SampleTiming::interval_mean
                                         ? rate_end_radps
                                         : 0.5 * (rate_start_radps + rate_end_radps);
-  return quaternion_from_rotation_vector(dt_s * mean_rate + coning);
+  return exp_rotation(dt_s * mean_rate + coning);
 }
 
 Eigen::Vector3d mean_world_force(const Eigen::Quaterniond& attitude_start,

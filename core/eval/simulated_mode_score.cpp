@@ -1,4 +1,4 @@
-#include "modes/simulated_mode_score.hpp"
+#include "eval/simulated_mode_score.hpp"
 
 #include "calib/device_calibration.hpp"
 #include "modes/mode_detector.hpp"
@@ -26,8 +26,8 @@ ModeScore score_simulated_modes(const SimulationSettings& settings) {
   calibration.estimate_mag = false;
   calibration.measure_noise = false;
   apply_calibration(log, calibrate_device(log, calibration));
-  const ModePlatform platform =
-      sim.scenario.platform == "vehicle" ? ModePlatform::vehicle : ModePlatform::diver;
+  const Platform platform =
+      sim.scenario.platform == "vehicle" ? Platform::vehicle : Platform::diver;
   const ModeDetection detection = detect_motion_modes(log, mode_settings_for(platform));
   std::vector<MotionMode> truth;
   truth.reserve(sim.truth.states.size());

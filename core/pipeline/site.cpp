@@ -1,0 +1,44 @@
+#include "pipeline/site.hpp"
+
+#include <algorithm>
+
+#include "geo/earth_model.hpp"
+#include "pipeline/log_metadata.hpp"
+
+namespace divenav {
+
+std::vector<LocalFix> Site::local_fixes() const {
+  std::vector<LocalFix> out;
+  if (!georeference) return out;
+  for (const SurfaceFix& fix : fixes) {
+    const Eigen::Vector3d enu = georeference->to_enu_m(fix.lat_deg, fix.lon_deg);
+    out.push_back({fix.t_s, enu.head<2>(), fix.sigma_m});
+  }
+  return out;
+}
+
+Site locate_site(const SensorLog& log, const std::vector<SurfaceFix>& extra_fixes) {
+  Site site;
+  site.fixes = log.fixes;
+  site.fixes.insert(site.fixes.end(), extra_fixes.begin(), extra_fixes.end());
+  std::sort(site.fixes.begin(), site.fixes.end(),
+            [](const SurfaceFix& a, const SurfaceFix& b) { return a.t_s < b.t_s; });
+  if (!site.fixes.empty()) {
+    site.georeference.emplace(site.fixes.front().lat_deg, site.fixes.front().lon_deg);
+    site.latitude_deg = site.fixes.front().lat_deg;
+  } else {
+    site.notes.not_estimated.push_back(
+        "geographic position: no GPS fix, the track is in metres from the start only");
+    if (const auto latitude = metadata_number(log, "latitude_deg")) {
+      site.latitude_deg = *latitude;
+    } else {
+      site.notes.warnings.push_back(
+          "site latitude unknown (no fix, no 'latitude_deg' metadata): normal gravity taken at "
+          "45°");
+    }
+  }
+  site.gravity_mps2 = normal_gravity_mps2(site.latitude_deg);
+  return site;
+}
+
+}  // namespace divenav
