@@ -35,7 +35,7 @@ std::vector<AttitudeMethod> attitude_methods_option(const AttitudeOptions& optio
 
 AttitudeSettings attitude_settings_options(const AttitudeOptions& options, const SensorLog& log) {
   AttitudeSettings settings;
-  settings.strapdown.sampling = rate_sampling_for(log);
+  settings.strapdown.timing = log.sample_timing();
   settings.setup.declination_deg = options.declination_deg;
   if (options.magnetometer_lag_ms) {
     settings.setup.magnetometer_lag_s = *options.magnetometer_lag_ms / 1000.0;

@@ -52,13 +52,6 @@ void declare(CLI::App& app, AnalyzeOptions& o) {
       "DIR/kicks.csv and DIR/analysis.json (filters, delay, settle time, mode durations).");
 }
 
-ModePlatform parse_platform(const std::string& name) {
-  if (name == "diver") return ModePlatform::diver;
-  if (name == "vehicle") return ModePlatform::vehicle;
-  if (name == "foot") return ModePlatform::foot;
-  throw std::invalid_argument("unknown platform '" + name + "' (known: diver, vehicle, foot)");
-}
-
 // Mean magnetometer reading of each feature frame (NaN where none sampled).
 std::vector<Eigen::Vector3d> frame_mag(const SensorLog& log, const ModeFeatures& f) {
   std::vector<Eigen::Vector3d> out(f.size(), Eigen::Vector3d::Constant(std::nan("")));
@@ -176,7 +169,7 @@ std::vector<std::string> calibrate(SensorLog& log, const AnalyzeOptions& o) {
 int run_analyze(const AnalyzeOptions& o) {
   SensorLog log = read_sensor_log(o.log);
   const std::vector<std::string> notes = calibrate(log, o);
-  const ModeSettings settings = mode_settings_for(parse_platform(o.platform));
+  const ModeSettings settings = mode_settings_for(platform_from_string(o.platform));
   const ModeDetection detection = detect_motion_modes(log, settings);
   ModeFeatureSettings shown_settings = settings.features;
   shown_settings.causal = o.causal;

@@ -6,11 +6,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "attitude/attitude_evaluation.hpp"
 #include "attitude_options.hpp"
 #include "calib/navigation_calibration.hpp"
 #include "command_registry.hpp"
+#include "eval/attitude_evaluation.hpp"
 #include "io/log_reader.hpp"
+#include "pipeline/attitude_stage.hpp"
 
 namespace divenav::cli {
 namespace {
@@ -74,18 +75,21 @@ void print_text(const std::string& trial, const AttitudeEvaluation& evaluation) 
 int run_evaluate_attitude(const EvaluateAttitudeOptions& o) {
   const std::vector<AttitudeMethod> methods = attitude_methods_option(o.attitude, true);
   SensorLog log = read_sensor_log(o.log);
+  std::optional<double> removed_bias_sigma_radps;
   if (o.calibrate) {
     // Score what `divenav process` would estimate: the same device calibration first.
-    NavigationCalibration calibration = calibrate_for_navigation(log);
+    const NavigationCalibration calibration = calibrate_for_navigation(log);
     for (const std::string& note : calibration.calibration.report.notes)
       std::fprintf(stderr, "calibration: %s\n", note.c_str());
     if (calibration.mag_uncalibrated)
       std::fprintf(stderr, "calibration: magnetometer hard iron not estimated\n");
-    log = std::move(calibration.calibrated);
+    log = calibrated_copy(log, calibration);
+    removed_bias_sigma_radps = removed_gyro_bias_sigma_radps(calibration);
   }
   const OrientationTruth truth = read_orientation_truth(o.truth);
-  const AttitudeEvaluation evaluation =
-      evaluate_attitude(log, truth, methods, attitude_settings_options(o.attitude, log));
+  AttitudeSettings settings = attitude_settings_options(o.attitude, log);
+  settings.setup.removed_gyro_bias_sigma_radps = removed_bias_sigma_radps;
+  const AttitudeEvaluation evaluation = evaluate_attitude(log, truth, methods, settings);
   std::string trial = o.log.filename().string();
   for (const char* suffix : {".gz", ".csv"}) {
     if (trial.size() > std::string(suffix).size() && trial.ends_with(suffix))

@@ -46,15 +46,15 @@ int reference_heading(const std::vector<MethodHeading>& headings, bool& against_
     }
   }
   for (std::size_t k = 0; k < headings.size(); ++k) {
-    if (is_smoother_heading(headings[k])) return static_cast<int>(k);
+    if (is_reference_heading(headings[k])) return static_cast<int>(k);
   }
   return -1;
 }
 
 }  // namespace
 
-bool is_smoother_heading(const MethodHeading& heading) {
-  return heading.role == HeadingRole::method && heading.label.rfind("smoother", 0) == 0;
+bool is_reference_heading(const MethodHeading& heading) {
+  return heading.role == HeadingRole::method && heading.reference;
 }
 
 DepthBands depth_bands(const Track& track) {

@@ -15,7 +15,7 @@ namespace divenav::ui {
 
 // The smoother (EKF + RTS) of the attitude comparison: the best estimate, the residuals'
 // reference when there is no truth.
-[[nodiscard]] bool is_smoother_heading(const MethodHeading& heading);
+[[nodiscard]] bool is_reference_heading(const MethodHeading& heading);
 
 // The parts, for views and tests that need only one.
 [[nodiscard]] DepthBands depth_bands(const Track& track);

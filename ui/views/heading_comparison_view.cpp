@@ -67,7 +67,7 @@ void HeadingComparisonView::on_document_changed() {
   int preferred = -1;
   for (const MethodHeading& h : data.headings) {
     if (h.sigma_deg.empty()) continue;
-    if (is_smoother_heading(h) || (preferred < 0 && h.role == HeadingRole::track))
+    if (is_reference_heading(h) || (preferred < 0 && h.role == HeadingRole::track))
       preferred = band_box_->count();
     band_box_->addItem(QString::fromStdString(h.label));
   }
