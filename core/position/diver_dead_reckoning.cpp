@@ -1,9 +1,13 @@
 #include "position/diver_dead_reckoning.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include "math/rotation.hpp"
+#include "position/covariance_health.hpp"
 
 namespace divenav {
 namespace {
@@ -17,8 +21,25 @@ constexpr double kUnknownPositionSigma_m = 1e4;
 struct Epoch {
   std::size_t row = 0;  // the row at which the epoch's state is defined
   double t_s = 0.0;
-  double dt_s = 0.0;                                      // from the previous epoch
+  double dt_s = 0.0;                                             // from the previous epoch
   Eigen::Vector2d direction_integral = Eigen::Vector2d::Zero();  // Σ g (sin ψ, cos ψ) dt [m/m]
+  // Where the heading is unknown the direction of a whole run of rows is one unknown: a run of
+  // D (m/m) adds D²/2 per axis, spread over its epochs as the increments of D²/2 [(m/m)²].
+  double undirected_variance = 0.0;
+  double gap_s = 0.0;                  // time spent in gaps of the samples
+  double heading_variance_rad2 = 0.0;  // the attitude's largest over the epoch's rows
+  double extra_bias_variance_rad2 =
+      0.0;  // its rise above the bias model's (added_heading_variance)
+};
+
+// What the rows held that the filter could not use as given, for the warnings.
+struct InputAudit {
+  std::size_t bad_speed_rows = 0;   // speed per stride NaN, infinite or negative: taken as 0
+  std::size_t undirected_rows = 0;  // moving with no heading: distance known, direction not
+  std::size_t backward_steps = 0;   // time going backwards: the step is taken as 0
+  std::size_t gaps = 0;
+  double longest_gap_s = 0.0;
+  double first_gap_t_s = 0.0;
 };
 
 // R(b) turns a direction clockwise by the heading bias b (rad), as heading + b does.
@@ -38,26 +59,83 @@ Eigen::Vector2d unit_direction(double heading) {
   return {std::sin(rad), std::cos(rad)};
 }
 
-// g·(sin ψ, cos ψ)·dt per row: the stride-free displacement, zero where the heading is unknown.
-std::vector<Eigen::Vector2d> row_displacements(const DeadReckoningInput& input) {
-  std::vector<Eigen::Vector2d> out(input.t_s.size(), Eigen::Vector2d::Zero());
-  for (std::size_t i = 1; i < input.t_s.size(); ++i) {
-    const double g = input.speed_per_stride[i];
-    if (g == 0.0 || std::isnan(input.heading_deg[i])) continue;
-    out[i] = g * (input.t_s[i] - input.t_s[i - 1]) * unit_direction(input.heading_deg[i]);
+// Per row: g·(sin ψ, cos ψ)·dt, the stride-free displacement, and g·dt where the heading is
+// unknown (the distance is known, its direction is not: the filter widens, it does not stop).
+struct RowMotion {
+  std::vector<Eigen::Vector2d> displacement;
+  std::vector<double> undirected;
+  std::vector<double> dt_s;  // ≥ 0
+};
+
+double median_step_s(const std::vector<double>& t_s) {
+  std::vector<double> steps;
+  steps.reserve(t_s.size());
+  for (std::size_t i = 1; i < t_s.size(); ++i) {
+    if (t_s[i] > t_s[i - 1]) steps.push_back(t_s[i] - t_s[i - 1]);
+  }
+  if (steps.empty()) return 0.0;
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                   steps.end());
+  return steps[steps.size() / 2];
+}
+
+RowMotion row_motion(const DeadReckoningInput& input, InputAudit& audit) {
+  const std::size_t rows = input.t_s.size();
+  RowMotion out{std::vector<Eigen::Vector2d>(rows, Eigen::Vector2d::Zero()),
+                std::vector<double>(rows, 0.0), std::vector<double>(rows, 0.0)};
+  for (std::size_t i = 1; i < rows; ++i) {
+    double dt = input.t_s[i] - input.t_s[i - 1];
+    if (!(dt >= 0.0)) {
+      ++audit.backward_steps;
+      dt = 0.0;
+    }
+    out.dt_s[i] = dt;
+    double g = input.speed_per_stride[i];
+    if (!std::isfinite(g) || g < 0.0) {
+      ++audit.bad_speed_rows;
+      g = 0.0;
+    }
+    if (g == 0.0) continue;
+    if (!std::isfinite(input.heading_deg[i])) {
+      ++audit.undirected_rows;
+      out.undirected[i] = g * dt;
+      continue;
+    }
+    out.displacement[i] = g * dt * unit_direction(input.heading_deg[i]);
   }
   return out;
 }
 
-std::vector<Epoch> make_epochs(const DeadReckoningInput& input,
-                               const std::vector<Eigen::Vector2d>& displacements, double rate_hz) {
+// Rows summed into epochs of 1/rate_hz; a step longer than `gap_intervals` median steps is a
+// gap in the samples, whose time beyond one median step is counted in the epoch's gap_s.
+std::vector<Epoch> make_epochs(const DeadReckoningInput& input, const RowMotion& motion,
+                               const DeadReckoningSettings& settings, InputAudit& audit) {
+  const double median_s = median_step_s(input.t_s);
+  const double gap_threshold_s = settings.gap_intervals * median_s;
   std::vector<Epoch> epochs{{0, input.t_s.front(), 0.0, Eigen::Vector2d::Zero()}};
-  Epoch next{0, 0.0, 0.0, Eigen::Vector2d::Zero()};
+  Epoch next{};
+  double run = 0.0;  // the undirected run so far
   for (std::size_t i = 1; i < input.t_s.size(); ++i) {
-    const double dt = input.t_s[i] - input.t_s[i - 1];
-    next.direction_integral += displacements[i];
+    const double dt = motion.dt_s[i];
+    next.direction_integral += motion.displacement[i];
+    if (motion.undirected[i] > 0.0) {
+      next.undirected_variance += 0.5 * (std::pow(run + motion.undirected[i], 2) - run * run);
+      run += motion.undirected[i];
+    } else if (motion.displacement[i].squaredNorm() > 0.0) {
+      run = 0.0;
+    }
     next.dt_s += dt;
-    if (next.dt_s >= 1.0 / rate_hz - 1e-9 || i + 1 == input.t_s.size()) {
+    if (i < input.heading_sigma_row_deg.size() && std::isfinite(input.heading_sigma_row_deg[i])) {
+      next.heading_variance_rad2 = std::max(
+          next.heading_variance_rad2, std::pow(deg_to_rad(input.heading_sigma_row_deg[i]), 2));
+    }
+    if (median_s > 0.0 && dt > gap_threshold_s) {
+      if (audit.gaps == 0) audit.first_gap_t_s = input.t_s[i - 1];
+      ++audit.gaps;
+      audit.longest_gap_s = std::max(audit.longest_gap_s, dt);
+      next.gap_s += dt - median_s;
+    }
+    if (next.dt_s >= 1.0 / settings.epoch_rate_hz - 1e-9 || i + 1 == input.t_s.size()) {
       next.row = i;
       next.t_s = input.t_s[i];
       epochs.push_back(next);
@@ -70,12 +148,14 @@ std::vector<Epoch> make_epochs(const DeadReckoningInput& input,
 struct Model {
   const DeadReckoningSettings& settings;
   double bias_sigma_rad;
+  double x_stride_m;  // the prior stride, for the size of undirected motion
 
   [[nodiscard]] Covariance jacobian(const State& x, const Epoch& e) const {
     Covariance f = Covariance::Identity();
     f.block<2, 2>(kEast, kCurrentEast) = e.dt_s * Eigen::Matrix2d::Identity();
     f.block<2, 1>(kEast, kStride) = bias_rotation(x[kBias]) * e.direction_integral;
-    f.block<2, 1>(kEast, kBias) = x[kStride] * bias_rotation_derivative(x[kBias]) * e.direction_integral;
+    f.block<2, 1>(kEast, kBias) =
+        x[kStride] * bias_rotation_derivative(x[kBias]) * e.direction_integral;
     f(kBias, kBias) = std::exp(-e.dt_s / settings.heading_bias_time_constant_s);
     return f;
   }
@@ -89,12 +169,18 @@ struct Model {
   [[nodiscard]] Covariance noise(const Epoch& e) const {
     Covariance q = Covariance::Zero();
     const double v = settings.speed_noise_mps_per_rthz;
-    q.block<2, 2>(kEast, kEast) = v * v * e.dt_s * Eigen::Matrix2d::Identity();
+    // Moving with an unknown heading: the distance stride·∫g dt in any direction (its variance
+    // per axis is half its square); a gap: a diver's speed over the missing time, unknown.
+    const double gap_m = settings.gap_speed_sigma_mps * e.gap_s;
+    q.block<2, 2>(kEast, kEast) =
+        (v * v * e.dt_s + x_stride_m * x_stride_m * e.undirected_variance + gap_m * gap_m) *
+        Eigen::Matrix2d::Identity();
     const double c = settings.current_walk_mps_per_rts;
     q.block<2, 2>(kCurrentEast, kCurrentEast) = c * c * e.dt_s * Eigen::Matrix2d::Identity();
     q(kStride, kStride) = settings.stride_walk_m_per_rts * settings.stride_walk_m_per_rts * e.dt_s;
     const double phi = std::exp(-e.dt_s / settings.heading_bias_time_constant_s);
-    q(kBias, kBias) = bias_sigma_rad * bias_sigma_rad * (1.0 - phi * phi);
+    q(kBias, kBias) =
+        bias_sigma_rad * bias_sigma_rad * (1.0 - phi * phi) + e.extra_bias_variance_rad2;
     return q;
   }
 };
@@ -103,7 +189,8 @@ void update_with_fix(State& x, Covariance& p, const LocalFix& fix) {
   Eigen::Matrix<double, 2, 6> h = Eigen::Matrix<double, 2, 6>::Zero();
   h(0, kEast) = 1.0;
   h(1, kNorth) = 1.0;
-  const Eigen::Matrix2d s = h * p * h.transpose() + fix.sigma_m * fix.sigma_m * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d s =
+      h * p * h.transpose() + fix.sigma_m * fix.sigma_m * Eigen::Matrix2d::Identity();
   const Eigen::Matrix<double, 6, 2> gain = p * h.transpose() * s.inverse();
   x += gain * (fix.position_en_m - h * x);
   // Joseph form keeps P symmetric and positive through large updates.
@@ -114,13 +201,38 @@ void update_with_fix(State& x, Covariance& p, const LocalFix& fix) {
 struct FilterPass {
   std::vector<State> filtered;
   std::vector<Covariance> filtered_cov;
-  std::vector<State> predicted;       // predicted[k] = prediction of epoch k from k-1
+  std::vector<State> predicted;  // predicted[k] = prediction of epoch k from k-1
   std::vector<Covariance> predicted_cov;
   std::vector<Covariance> transition;  // transition[k] from k-1 to k
 };
 
+// Where the attitude's heading variance climbs above the bias model's (compass skipped), the
+// bias gets the climb as process noise: its variance follows the attitude's up, and decays back
+// with the bias's time constant.
+void added_heading_variance(std::vector<Epoch>& epochs, double bias_sigma_rad) {
+  double previous = bias_sigma_rad * bias_sigma_rad;
+  for (Epoch& e : epochs) {
+    e.extra_bias_variance_rad2 = std::max(0.0, e.heading_variance_rad2 - previous);
+    previous = std::max(bias_sigma_rad * bias_sigma_rad, e.heading_variance_rad2);
+  }
+}
+
+// Every covariance stays one; a non-finite state or covariance is an error with its time.
+struct Guard {
+  CovarianceHealth health;
+  void keep(State& x, Covariance& p, double t_s, const char* where) {
+    if (!x.allFinite() || keep_covariance(p, t_s, 0.0, health) == CovarianceState::not_finite) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "dead reckoning: non-finite state or covariance in the %s at t = %.3f s", where,
+                    t_s);
+      throw std::runtime_error(text);
+    }
+  }
+};
+
 FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalFix>& fixes,
-                      const Model& model, State x, Covariance p) {
+                      const Model& model, State x, Covariance p, Guard& guard) {
   FilterPass pass;
   std::size_t next_fix = 0;
   const double half_epoch_s = 0.5 / model.settings.epoch_rate_hz;
@@ -129,6 +241,7 @@ FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalF
       const Covariance f = model.jacobian(x, epochs[k]);
       x = model.predict(x, epochs[k]);
       p = f * p * f.transpose() + model.noise(epochs[k]);
+      guard.keep(x, p, epochs[k].t_s, "prediction");
       pass.transition.push_back(f);
     } else {
       pass.transition.push_back(Covariance::Identity());
@@ -137,6 +250,7 @@ FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalF
     pass.predicted_cov.push_back(p);
     while (next_fix < fixes.size() && fixes[next_fix].t_s <= epochs[k].t_s + half_epoch_s) {
       update_with_fix(x, p, fixes[next_fix]);
+      guard.keep(x, p, epochs[k].t_s, "fix update");
       ++next_fix;
     }
     pass.filtered.push_back(x);
@@ -145,13 +259,21 @@ FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalF
   return pass;
 }
 
-// Rauch–Tung–Striebel backward pass, in place on the filtered estimates.
-void smooth(FilterPass& pass) {
+// Rauch–Tung–Striebel backward pass, in place on the filtered estimates. The covariance in the
+// Joseph-like form P = (I − G F) P_f (I − G F)ᵀ + G (Q + P_s) Gᵀ, equal to the textbook
+// P_f + G (P_s − P_p) Gᵀ but a sum of positive semi-definite terms: the textbook difference of
+// two large matrices loses positive definiteness in long dives (the 1433 s dive).
+void smooth(FilterPass& pass, const std::vector<Epoch>& epochs, const Model& model, Guard& guard) {
   for (std::size_t k = pass.filtered.size() - 1; k-- > 0;) {
     const Covariance& pp = pass.predicted_cov[k + 1];
-    const Covariance gain = pass.filtered_cov[k] * pass.transition[k + 1].transpose() * pp.ldlt().solve(Covariance::Identity());
+    const Covariance& f = pass.transition[k + 1];
+    const Covariance gain = pp.ldlt().solve(f * pass.filtered_cov[k]).transpose();
     pass.filtered[k] += gain * (pass.filtered[k + 1] - pass.predicted[k + 1]);
-    pass.filtered_cov[k] += gain * (pass.filtered_cov[k + 1] - pp) * gain.transpose();
+    const Covariance reduce = Covariance::Identity() - gain * f;
+    pass.filtered_cov[k] =
+        reduce * pass.filtered_cov[k] * reduce.transpose() +
+        gain * (model.noise(epochs[k + 1]) + pass.filtered_cov[k + 1]) * gain.transpose();
+    guard.keep(pass.filtered[k], pass.filtered_cov[k], epochs[k].t_s, "smoother");
   }
 }
 
@@ -171,13 +293,36 @@ double heading_offset_from_fixes(const DeadReckoningInput& input, const std::vec
   return std::atan2(measured.x(), measured.y()) - std::atan2(reckoned.x(), reckoned.y());
 }
 
+void report(const InputAudit& audit, const Guard& guard, std::vector<std::string>& warnings) {
+  const auto counted = [&warnings](std::size_t count, const std::string& what) {
+    if (count > 0) warnings.push_back("dead reckoning: " + std::to_string(count) + " " + what);
+  };
+  counted(audit.bad_speed_rows, "rows with a non-finite or negative speed were taken as no motion");
+  counted(audit.undirected_rows,
+          "moving rows without a heading: their distance widens the ellipses in every direction");
+  counted(audit.backward_steps, "steps where time goes backwards (taken as no time)");
+  if (audit.gaps > 0) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "%zu gaps in the samples (first at t = %.2f s, longest %.2f s): integrated "
+                  "across with widened uncertainty",
+                  audit.gaps, audit.first_gap_t_s, audit.longest_gap_s);
+    warnings.emplace_back(text);
+  }
+  if (const std::string repaired = guard.health.warning("dead reckoning"); !repaired.empty()) {
+    warnings.push_back(repaired);
+  }
+}
+
 }  // namespace
 
 DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
                                      const DeadReckoningSettings& settings) {
   DeadReckoningResult result;
-  const std::vector<Eigen::Vector2d> displacements = row_displacements(input);
-  const std::vector<Epoch> epochs = make_epochs(input, displacements, settings.epoch_rate_hz);
+  InputAudit audit;
+  const RowMotion motion = row_motion(input, audit);
+  const std::vector<Eigen::Vector2d>& displacements = motion.displacement;
+  std::vector<Epoch> epochs = make_epochs(input, motion, settings, audit);
   State x = State::Zero();
   Covariance p = Covariance::Zero();
   x.segment<2>(kCurrentEast) = settings.current_en_mps;
@@ -188,7 +333,8 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
   double bias_sigma_rad = deg_to_rad(input.heading_sigma_deg);
   if (!input.fixes.empty()) {
     // The frame's origin is the first fix; the start is wherever the fixes say.
-    p.block<2, 2>(kEast, kEast) = std::pow(kUnknownPositionSigma_m, 2) * Eigen::Matrix2d::Identity();
+    p.block<2, 2>(kEast, kEast) =
+        std::pow(kUnknownPositionSigma_m, 2) * Eigen::Matrix2d::Identity();
   }
   if (!input.heading_absolute) {
     if (input.fixes.size() >= 2) {
@@ -202,9 +348,12 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
     }
   }
   p(kBias, kBias) = bias_sigma_rad * bias_sigma_rad;
-  const Model model{settings, bias_sigma_rad};
-  FilterPass pass = run_filter(epochs, input.fixes, model, x, p);
-  if (settings.smooth) smooth(pass);
+  if (input.heading_absolute) added_heading_variance(epochs, bias_sigma_rad);
+  const Model model{settings, bias_sigma_rad, settings.stride_m};
+  Guard guard;
+  FilterPass pass = run_filter(epochs, input.fixes, model, x, p, guard);
+  if (settings.smooth) smooth(pass, epochs, model, guard);
+  report(audit, guard, result.warnings);
 
   // Rows between epochs: the epoch's own motion model carried forward with its estimates.
   const std::size_t rows = input.t_s.size();
@@ -213,7 +362,8 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
   result.speed_mps.resize(rows);
   std::size_t k = 0;
   Eigen::Vector2d partial = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d scaled_rotation = pass.filtered[0][kStride] * bias_rotation(pass.filtered[0][kBias]);
+  Eigen::Matrix2d scaled_rotation =
+      pass.filtered[0][kStride] * bias_rotation(pass.filtered[0][kBias]);
   for (std::size_t i = 0; i < rows; ++i) {
     while (k + 1 < epochs.size() && i >= epochs[k + 1].row) {
       ++k;
@@ -223,12 +373,13 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
     const State& xs = pass.filtered[k];
     if (i > epochs[k].row) partial += displacements[i];
     const double since_s = input.t_s[i] - epochs[k].t_s;
-    result.position_en_m[i] = xs.segment<2>(kEast) + scaled_rotation * partial +
-                              since_s * xs.segment<2>(kCurrentEast);
+    result.position_en_m[i] =
+        xs.segment<2>(kEast) + scaled_rotation * partial + since_s * xs.segment<2>(kCurrentEast);
     const std::size_t k_next = std::min(k + 1, epochs.size() - 1);
     const double span = epochs[k_next].t_s - epochs[k].t_s;
     const double w = span > 0.0 ? std::clamp(since_s / span, 0.0, 1.0) : 0.0;
-    result.cov_en_m2[i] = (1 - w) * pass.filtered_cov[k].block<2, 2>(0, 0) + w * pass.filtered_cov[k_next].block<2, 2>(0, 0);
+    result.cov_en_m2[i] = (1 - w) * pass.filtered_cov[k].block<2, 2>(0, 0) +
+                          w * pass.filtered_cov[k_next].block<2, 2>(0, 0);
     result.speed_mps[i] = xs[kStride] * input.speed_per_stride[i];
   }
   const State& final_state = pass.filtered.back();

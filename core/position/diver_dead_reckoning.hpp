@@ -20,30 +20,35 @@ struct LocalFix {
 
 struct DeadReckoningInput {
   std::vector<double> t_s;
-  std::vector<double> heading_deg;        // direction of travel
-  std::vector<double> speed_per_stride;   // s⁻¹, from the kick speed model
-  std::vector<LocalFix> fixes;            // in the local ENU frame
-  bool heading_absolute = true;           // false without a magnetometer
-  double heading_sigma_deg = 5.0;         // bias-like heading error of the attitude estimate
+  std::vector<double> heading_deg;       // direction of travel
+  std::vector<double> speed_per_stride;  // s⁻¹, from the kick speed model
+  std::vector<LocalFix> fixes;           // in the local ENU frame
+  bool heading_absolute = true;          // false without a magnetometer
+  double heading_sigma_deg = 5.0;        // bias-like heading error of the attitude estimate
+  // Optional, per row: the attitude's own heading σ. Where it rises above heading_sigma_deg (the
+  // compass skipped in a magnetic disturbance, a gap) the heading bias's variance rises with it.
+  std::vector<double> heading_sigma_row_deg;
 };
 
 struct DeadReckoningSettings {
-  double stride_m = 0.85;          // prior distance per kick cycle
-  double stride_sigma_m = 0.17;    // prior 1σ (20 %: a diver we know nothing about)
-  double stride_walk_m_per_rts = 5e-4;      // stride drift over the dive, m/√s
+  double stride_m = 0.85;               // prior distance per kick cycle
+  double stride_sigma_m = 0.17;         // prior 1σ (20 %: a diver we know nothing about)
+  double stride_walk_m_per_rts = 5e-4;  // stride drift over the dive, m/√s
   Eigen::Vector2d current_en_mps = Eigen::Vector2d::Zero();  // prior mean
-  double current_sigma_mps = 0.1;           // prior 1σ per axis
-  double current_walk_mps_per_rts = 2e-4;   // m/s/√s
+  double current_sigma_mps = 0.1;                            // prior 1σ per axis
+  double current_walk_mps_per_rts = 2e-4;                    // m/s/√s
   double heading_bias_time_constant_s = 900.0;
   double speed_noise_mps_per_rthz = 0.02;  // white error of the speed model
   double epoch_rate_hz = 10.0;             // filter rate (the IMU grid is summed into epochs)
+  double gap_intervals = 3.0;              // a step this many median steps long is a gap
+  double gap_speed_sigma_mps = 0.3;        // 1σ of the unseen motion per axis across a gap
   bool smooth = true;                      // false: forward filter only (real-time view)
 };
 
 struct DeadReckoningResult {
   std::vector<Eigen::Vector2d> position_en_m;  // one per input row
   std::vector<Eigen::Matrix2d> cov_en_m2;
-  std::vector<double> speed_mps;               // horizontal speed through the water
+  std::vector<double> speed_mps;  // horizontal speed through the water
   double stride_m = 0.0;
   double stride_sigma_m = 0.0;
   Eigen::Vector2d current_en_mps = Eigen::Vector2d::Zero();
