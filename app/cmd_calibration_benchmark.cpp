@@ -39,7 +39,7 @@ int dive_benchmark(SimulationSettings settings, const SeedRange& seeds,
     const Simulation sim = simulate(settings);
     CalibrationSettings calibration;
     calibration.mag = mag;
-    calibration.mag.field_strength_uT = settings.field.intensity_uT;
+    calibration.mag.field_strength_uT = sim.settings.field.intensity_uT;
     calibration.measure_noise = false;
     const DeviceCalibration c = calibrate_device(sim.log, calibration);
     gyro.add((c.gyro_bias_radps - sim.errors.gyro_bias_radps).cwiseAbs().maxCoeff());

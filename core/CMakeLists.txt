@@ -5,3 +5,10 @@ target_include_directories(divenav_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(divenav_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(divenav_core PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} ${OpenCV_LIBS}
                                           nlohmann_json::nlohmann_json ZLIB::ZLIB)
+# The World Magnetic Model's coefficients in the source tree, found by the build tree's binaries
+# (core/geo/geomagnetic_model); installed next to the executable's prefix.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/geo/geomagnetic_model.cpp PROPERTIES
+  COMPILE_DEFINITIONS DIVENAV_SOURCE_MAGNETIC_DIR="${PROJECT_SOURCE_DIR}/resources/magnetic")
+install(FILES ${PROJECT_SOURCE_DIR}/resources/magnetic/wmm2025.wmm
+              ${PROJECT_SOURCE_DIR}/resources/magnetic/wmm2025.wmm.cof
+        DESTINATION share/divenav/magnetic)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "attitude/compass.hpp"
@@ -61,6 +62,38 @@ void measure_lag(const SensorLog& log, const SetupSettings& settings, AttitudeSe
   }
 }
 
+// The start's field against the whole log's robust median and the geomagnetic model's dip.
+void check_reference_field(const SensorLog& log, const SetupSettings& settings,
+                           AttitudeSetup& setup) {
+  if (!setup.reference.has_field()) return;
+  const auto robust = robust_field(log, setup.reference.gravity_mps2);
+  if (!robust) return;
+  const DisturbanceGateSettings& tolerance = settings.reference_check;
+  const bool strength_off = std::abs(setup.reference.field_uT - robust->field_uT) >
+                            tolerance.field_tolerance * robust->field_uT;
+  const bool dip_off =
+      std::abs(setup.reference.dip_deg - robust->dip_deg) > tolerance.dip_tolerance_deg;
+  char text[300];
+  if (strength_off || dip_off) {
+    std::snprintf(
+        text, sizeof text,
+        "the field at the start (%.1f µT, dip %.1f°) is far from the log's median (%.1f µT, "
+        "dip %.1f°): a disturbed start; the disturbance test uses the median",
+        setup.reference.field_uT, setup.reference.dip_deg, robust->field_uT, robust->dip_deg);
+    setup.warnings.emplace_back(text);
+    setup.reference.field_uT = robust->field_uT;
+    setup.reference.dip_deg = robust->dip_deg;
+  }
+  if (settings.model_dip_deg &&
+      std::abs(robust->dip_deg - *settings.model_dip_deg) > tolerance.dip_tolerance_deg) {
+    std::snprintf(text, sizeof text,
+                  "the log's field dips %.1f° where the geomagnetic model says %.1f°: magnetometer "
+                  "calibration or the whole site disturbed",
+                  robust->dip_deg, *settings.model_dip_deg);
+    setup.warnings.emplace_back(text);
+  }
+}
+
 }  // namespace
 
 AttitudeSetup prepare_attitude_setup(const SensorLog& log, const SetupSettings& settings) {
@@ -86,6 +119,7 @@ AttitudeSetup prepare_attitude_setup(const SensorLog& log, const SetupSettings& 
   if (!reference)
     throw std::invalid_argument("attitude: no accelerometer sample at the start of the log");
   setup.reference = *reference;
+  check_reference_field(log, settings, setup);
 
   setup.noise = settings.default_noise;
   if (settings.measured_noise) {

@@ -29,6 +29,12 @@ struct SetupSettings {
   // (magnetometer_lag.hpp), a value = use it (0 switches the compensation off).
   std::optional<double> magnetometer_lag_s;
   MagnetometerLagSettings lag;
+  // The disturbance test's reference is the start's field unless that differs from the whole
+  // log's robust median by more than these (the start was disturbed: the median is used).
+  DisturbanceGateSettings reference_check;
+  // The geomagnetic model's dip at the site (deg), when known: a log whose own dip differs by
+  // more than reference_check.dip_tolerance_deg is warned about.
+  std::optional<double> model_dip_deg;
 };
 
 // Move-only: `gyro_radps` views either the log's column (nothing to hold: no copy, which
@@ -45,7 +51,7 @@ struct AttitudeSetup {
   std::vector<Eigen::Vector3d> held_gyro_storage;  // when the log's gyro has empty cells
   MagnetometerLag mag_lag;  // the filters compensate this lag (LagCompensator) when positive
   std::vector<unsigned char> still;  // per row: in a still window (rest_segment.hpp)
-  std::optional<RestRows> rest;   // first rest segment
+  std::optional<RestRows> rest;      // first rest segment
   FieldReference reference;          // from the rest (or the initial window)
   ImuNoise noise;                    // the figures every filter uses
   Eigen::Vector3d gyro_bias_radps = Eigen::Vector3d::Zero();

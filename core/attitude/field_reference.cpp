@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "math/rotation.hpp"
 
@@ -49,6 +50,35 @@ std::optional<FieldReference> field_reference(const SensorLog& log, const RestRo
     }
   }
   return reference;
+}
+
+std::optional<RobustField> robust_field(const SensorLog& log, double gravity_mps2,
+                                        double gravity_tolerance_mps2) {
+  if (!log.has_mag()) return std::nullopt;
+  constexpr std::size_t kMostSamples = 200000;
+  const std::size_t every = std::max<std::size_t>(1, log.size() / kMostSamples);
+  std::vector<double> strengths;
+  std::vector<double> dips;
+  for (std::size_t i = 0; i < log.size(); i += every) {
+    const Eigen::Vector3d& a = log.accel_mps2[i];
+    const Eigen::Vector3d& m = log.mag_uT[i];
+    if (a.hasNaN() || m.hasNaN() || std::abs(a.norm() - gravity_mps2) > gravity_tolerance_mps2)
+      continue;
+    const double strength = m.norm();
+    if (!(strength > 0.0)) continue;
+    strengths.push_back(strength);
+    dips.push_back(dip_deg(m, a));
+  }
+  if (strengths.size() < 100) return std::nullopt;
+  const auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  RobustField out;
+  out.rows = strengths.size();
+  out.field_uT = median(strengths);
+  out.dip_deg = median(dips);
+  return out;
 }
 
 FieldTest::FieldTest(const FieldReference& reference, const DisturbanceGateSettings& settings)

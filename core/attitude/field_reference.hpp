@@ -29,6 +29,18 @@ struct FieldReference {
 [[nodiscard]] std::optional<FieldReference> field_reference(const SensorLog& log,
                                                             const RestRows& rest);
 
+// The whole log's own field: the median strength and dip over the rows where the specific force
+// is within `gravity_tolerance_mps2` of `gravity_mps2` (the dip is then measured against "up"
+// as the accelerometer sees it). A start on a steel boat or beside the car shows up against
+// it. nullopt without a magnetometer or with fewer than 100 such rows.
+struct RobustField {
+  double field_uT = 0.0;
+  double dip_deg = 0.0;
+  std::size_t rows = 0;
+};
+[[nodiscard]] std::optional<RobustField> robust_field(const SensorLog& log, double gravity_mps2,
+                                                      double gravity_tolerance_mps2 = 0.3);
+
 struct DisturbanceGateSettings {
   double field_tolerance = 0.15;      // relative |m| deviation beyond which the field is disturbed
   double dip_tolerance_deg = 5.0;     // dip deviation beyond which the field is disturbed

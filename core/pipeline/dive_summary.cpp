@@ -49,6 +49,10 @@ std::string summary_json(const DiveSummary& s) {
     json["final_position"]["lon"] = s.final_lat_lon->lon_deg;
   }
   if (s.origin) json["origin"] = {{"lat", s.origin->lat_deg}, {"lon", s.origin->lon_deg}};
+  if (s.declination_deg) {
+    json["declination"] = {{"value_deg", *s.declination_deg}, {"source", s.declination_source},
+                           {"detail", s.declination_detail}};
+  }
   if (s.stride_m) json["stride_m"] = {{"value", *s.stride_m}, {"sigma", s.stride_sigma_m.value_or(0.0)}};
   if (s.current_en_mps) {
     json["current_mps"] = {{"east", s.current_en_mps->x()},

@@ -25,6 +25,9 @@ struct DiveSummary {
   std::optional<double> stride_sigma_m;
   std::optional<Eigen::Vector2d> current_en_mps;
   std::optional<Eigen::Vector2d> current_sigma_en_mps;
+  std::optional<double> declination_deg;  // the one applied to the headings
+  std::string declination_source;         // "given", "wmm2025", "none"
+  std::string declination_detail;         // where and when the model was evaluated
   std::vector<std::string> warnings;
   std::vector<std::string> not_estimated;  // e.g. "depth: the log has no pressure sensor"
 };

@@ -11,6 +11,7 @@
 #include "attitude/attitude_estimation.hpp"
 #include "attitude/compass.hpp"
 #include "calib/navigation_calibration.hpp"
+#include "geo/site_declination.hpp"
 #include "modes/mode_detector.hpp"
 #include "pipeline/imu_rows.hpp"
 #include "position/foot_zupt.hpp"
@@ -169,7 +170,7 @@ void integrate_vehicle_attitude(Context& c) {
         ++m;
       }
     }
-    initial = m > 0 ? attitude_from_gravity_and_field(accel / n, mag / m, c.settings.declination_deg.value_or(0.0))
+    initial = m > 0 ? attitude_from_gravity_and_field(accel / n, mag / m, c.summary.declination_deg.value_or(0.0))
                     : attitude_from_gravity(accel / n);
   }
   const bool instantaneous = c.log.meta("sample_timing").value_or("") == "instantaneous";
@@ -180,12 +181,30 @@ void integrate_vehicle_attitude(Context& c) {
   c.heading_absolute = !c.rows.mag_uT.empty();
 }
 
+// `--declination`, else the World Magnetic Model's at the first fix (geo/site_declination).
+DeclinationChoice choose_site_declination(Context& c) {
+  DeclinationRequest request;
+  request.given_deg = c.settings.declination_deg;
+  request.has_magnetometer = c.log.has_mag();
+  request.date_text = c.log.meta("date");
+  if (!c.fixes.empty()) {
+    request.site = LatLon{c.fixes.front().lat_deg, c.fixes.front().lon_deg};
+  } else if (const auto lat = c.log.meta("latitude_deg"), lon = c.log.meta("longitude_deg"); lat && lon) {
+    request.site = LatLon{std::stod(*lat), std::stod(*lon)};
+  }
+  DeclinationChoice choice = choose_declination(request);
+  c.summary.declination_deg = choice.declination_deg;
+  c.summary.declination_source = choice.source;
+  c.summary.declination_detail = choice.detail;
+  for (const auto& w : choice.warnings) c.summary.warnings.push_back(w);
+  return choice;
+}
+
 void estimate_orientation(Context& c) {
   AttitudeSettings settings;
-  settings.setup.declination_deg = c.settings.declination_deg.value_or(0.0);
-  if (!c.settings.declination_deg && c.log.has_mag()) {
-    c.summary.warnings.push_back("magnetic declination not given (--declination): headings are magnetic");
-  }
+  const DeclinationChoice declination = choose_site_declination(c);
+  settings.setup.declination_deg = declination.declination_deg;
+  if (declination.model_field) settings.setup.model_dip_deg = declination.model_field->field.inclination_deg;
   // Instantaneous samples (the simulator's, or a device that says so) integrate best with the
   // mean of the two end rates; interval means with the end sample.
   settings.strapdown.sampling = rate_sampling_for(c.log);
@@ -249,6 +268,7 @@ void reconstruct_diver(Context& c, const ModeDetection& modes) {
   if (c.mag_uncalibrated) input.heading_sigma_deg = std::max(input.heading_sigma_deg, kUncalibratedCompassSigma_deg);
   // Nor does it know how well the compass was calibrated: the fit's standard errors do.
   if (c.heading_absolute) input.heading_sigma_deg = std::hypot(input.heading_sigma_deg, c.compass_heading_sigma_deg);
+  input.heading_sigma_row_deg = c.track.heading_sigma_deg;
   input.speed_per_stride = horizontal_speed_per_stride(c.rows.t_s, cadence_per_row(c.rows, modes.kicks),
                                                        c.track.depth_m, dr.stride_m, KickSpeedSettings{});
   if (c.georeference) input.fixes = local_fixes(c);

@@ -29,7 +29,7 @@ RoundTrip round_trip(const std::string& scenario, const std::string& grade, Plat
   RoundTrip trip{simulate(settings), {}, {}};
   ProcessSettings process;
   process.platform = platform;
-  process.declination_deg = settings.field.declination_deg;
+  process.declination_deg = trip.sim.settings.field.declination_deg;  // the field simulated
   trip.result = process_log(trip.sim.log, process);
   trip.error = compare_tracks(trip.result.track, truth_track(trip.sim));
   return trip;
