@@ -88,10 +88,12 @@ bool EkfRunner::fuse_accel(std::size_t row) {
   const double sigma_mps2 = std::sqrt(square(accel_white_mps2_) + square(motion_mps2) +
                                       square(settings_.accel_excess_gain * excess));
   const double sigma_rad = sigma_mps2 / setup_.reference.gravity_mps2;
-  if (filter_.update_gravity(accel, sigma_rad, settings_.accel_gate_chi2) >
-      settings_.accel_gate_chi2) {
-    return false;
-  }
+  // A long run of rejections means the tilt has left what the covariance explains (a gap, a
+  // fault): the next plausible sample is fused ungated rather than the filter staying lost.
+  const double gate = log_.t_s[row] - last_accel_fused_s_ > settings_.accel_gate_timeout_s
+                          ? std::numeric_limits<double>::infinity()
+                          : settings_.accel_gate_chi2;
+  if (filter_.update_gravity(accel, sigma_rad, gate) > gate) return false;
   last_accel_fused_s_ = log_.t_s[row];
   return true;
 }
@@ -178,6 +180,9 @@ ProcessNoise process_noise(const AttitudeSetup& setup, const EkfSettings& settin
   noise.gyro_noise_radps_rthz = setup.noise.gyro_noise_radps_rthz;
   noise.gyro_bias_walk_radps_rts = setup.noise.gyro_bias_walk_radps_rts;
   noise.gyro_scale_error = settings.gyro_scale_error;
+  if (setup.median_interval_s > 0.0)
+    noise.gap_threshold_s = settings.gap_intervals * setup.median_interval_s;
+  noise.gap_rate_sigma_radps = settings.gap_rate_sigma_radps;
   return noise;
 }
 

@@ -40,6 +40,12 @@ struct EkfSettings {
   bool zero_rate_updates = true;
   double zero_rate_gate_chi2 = 16.0;  // rate − bias against the gyro's white noise (3 axes)
   double gyro_scale_error = 0.0;      // see ProcessNoise::gyro_scale_error
+  // A step longer than this many median intervals is a gap (ProcessNoise::gap_threshold_s).
+  double gap_intervals = 3.0;
+  double gap_rate_sigma_radps = 0.2;
+  // After this long with every gravity sample rejected by the gate, the gate is skipped once:
+  // a tilt the covariance no longer explains (as mag_gate_timeout_s for the heading).
+  double accel_gate_timeout_s = 5.0;
   // Initial uncertainty when the log starts at rest, and when it does not.
   double initial_tilt_sigma_deg = 1.0;
   double initial_heading_sigma_deg = 3.0;

@@ -49,7 +49,11 @@ Matrix6d spd_inverse(const Matrix6d& m) {
 
 double ProcessNoise::angle_variance(const Eigen::Vector3d& rate_radps, double dt_s) const {
   const double scale = gyro_scale_error * rate_radps.norm();
-  return (gyro_noise_radps_rthz * gyro_noise_radps_rthz + scale * scale * kScaleErrorHold_s) * dt_s;
+  const double white =
+      (gyro_noise_radps_rthz * gyro_noise_radps_rthz + scale * scale * kScaleErrorHold_s) * dt_s;
+  if (!(dt_s > gap_threshold_s)) return white;
+  const double missed_rad = gap_rate_sigma_radps * dt_s;
+  return white + missed_rad * missed_rad;
 }
 
 double ProcessNoise::bias_variance(double dt_s) const {

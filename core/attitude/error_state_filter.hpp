@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "attitude/rotation_series.hpp"
@@ -45,6 +46,12 @@ struct ProcessNoise {
   // Gyro scale-factor and axis-misalignment error, as a fraction of the rate: enters as extra
   // angle noise of variance (s·|ω|)²·dt·τ_s per step (an error held for about τ_s = 1 s).
   double gyro_scale_error = 0.0;
+  // A gap in the samples (a phone dropping data): a step longer than `gap_threshold_s` holds a
+  // rate the device did not keep. The turn it missed is unknown: each δθ axis gets
+  // (gap_rate_sigma · dt)² more, so that the gravity and compass gates let the first samples
+  // after the gap pull the attitude back instead of rejecting them as outliers.
+  double gap_threshold_s = std::numeric_limits<double>::infinity();
+  double gap_rate_sigma_radps = 0.2;  // a diver's turn (12°/s) and kick oscillation, 1σ
 
   // Variance added per step to each δθ axis for the (bias-corrected) rate, and to each δb axis.
   [[nodiscard]] double angle_variance(const Eigen::Vector3d& rate_radps, double dt_s) const;

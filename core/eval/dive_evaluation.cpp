@@ -8,6 +8,7 @@
 #include "eval/track_error.hpp"
 #include "math/rotation.hpp"
 #include "pipeline/process.hpp"
+#include "sim/field_conditions.hpp"
 #include "sim/simulator.hpp"
 #include "sim/truth_io.hpp"
 
@@ -22,10 +23,15 @@ Simulation simulate_case(const DiveEvaluationSettings& settings, const std::stri
   sim.scenario.duration_s = settings.duration_s;
   sim.rate_hz = settings.rate_hz;
   sim.grade = grade;
-  if (with_current) {
+  const ModelFamily family = draw_model_family(settings.family, seed, settings.duration_s);
+  sim.scenario.field = family.conditions;
+  if (with_current && family.start_current_en_mps.norm() > 0.0) {
+    sim.scenario.current_en_mps = family.start_current_en_mps;
+  } else if (with_current) {
     std::mt19937_64 random(seed * 7919 + 3);
     const double direction = std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(random);
-    sim.scenario.current_en_mps = settings.current_speed_mps * Eigen::Vector2d(std::sin(direction), std::cos(direction));
+    sim.scenario.current_en_mps =
+        settings.current_speed_mps * Eigen::Vector2d(std::sin(direction), std::cos(direction));
   }
   return simulate(sim);
 }
@@ -36,7 +42,8 @@ struct Accumulator {
   double inside_rows = 0.0;
 };
 
-void score(Accumulator& acc, const Simulation& sim, const ProcessResult& processed, const Track& truth) {
+void score(Accumulator& acc, const Simulation& sim, const ProcessResult& processed,
+           const Track& truth) {
   const TrackError error = compare_tracks(processed.track, truth);
   DiveCaseResult& r = acc.result;
   r.dives += 1;
@@ -46,7 +53,8 @@ void score(Accumulator& acc, const Simulation& sim, const ProcessResult& process
   r.mean_heading_rms_deg += error.heading_rms_deg;
   r.mean_distance_m += error.truth_distance_m;
   const double true_kicks = sim.truth.states.back().kick_count;
-  r.mean_kick_error_percent += 100.0 * std::abs(static_cast<double>(processed.summary.kicks) - true_kicks) / true_kicks;
+  r.mean_kick_error_percent +=
+      100.0 * std::abs(static_cast<double>(processed.summary.kicks) - true_kicks) / true_kicks;
   acc.rows += error.rows;
   acc.inside_rows += error.coverage_95 * static_cast<double>(error.rows);
 }
@@ -67,6 +75,12 @@ ProcessResult process_case(Simulation& sim, const DiveCase& kase, std::uint64_t 
   return process_log(log, settings);
 }
 
+std::string current_label(const DiveCase& kase) {
+  if (!kase.with_current) return "none";
+  const bool turning = draw_model_family(kase.family, 1, 0.0).start_current_en_mps.norm() > 0.0;
+  return turning ? "turning, growing" : "0.15 m/s";
+}
+
 }  // namespace
 
 std::vector<DiveCaseResult> evaluate_dives(const DiveEvaluationSettings& settings,
@@ -79,14 +93,17 @@ std::vector<DiveCaseResult> evaluate_dives(const DiveEvaluationSettings& setting
         Simulation sim = simulate_case(settings, grade, seed, with_current);
         const Track truth = truth_track(sim);
         for (const bool exit_fix : {true, false}) {
-          const DiveCase kase{grade, with_current, exit_fix};
-          const std::string key = grade + (with_current ? "/current" : "/still") + (exit_fix ? "/both" : "/entry");
+          const DiveCase kase{settings.family, grade, with_current, exit_fix};
+          const std::string key =
+              grade + (with_current ? "/current" : "/still") + (exit_fix ? "/both" : "/entry");
           if (!accumulators.count(key)) order.push_back(key);
           Accumulator& acc = accumulators[key];
           acc.result.kase = kase;
           score(acc, sim, process_case(sim, kase, seed), truth);
         }
-        if (progress) progress(grade + (with_current ? " current" : " still") + " seed " + std::to_string(seed));
+        if (progress)
+          progress(grade + (with_current ? " current" : " still") + " seed " +
+                   std::to_string(seed));
       }
     }
   }
@@ -107,17 +124,22 @@ std::vector<DiveCaseResult> evaluate_dives(const DiveEvaluationSettings& setting
 }
 
 std::string format_evaluation_markdown(const std::vector<DiveCaseResult>& results) {
+  const bool families = !results.empty() && results.front().kase.family != "standard";
   std::string out =
-      "| grade | current | fixes | dives | mean distance m | RMS error % of distance (mean / worst) | "
-      "final error % | 95% ellipse coverage | heading RMS ° | kick count error % |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n";
+      std::string(families ? "| family " : "") +
+      "| grade | current | fixes | dives | mean distance m | RMS error % of distance (mean / "
+      "worst) | "
+      "final error % | 95% ellipse coverage | heading RMS ° | kick count error % |\n" +
+      (families ? "|---" : "") + "|---|---|---|---|---|---|---|---|---|---|\n";
   char line[512];
   for (const DiveCaseResult& r : results) {
-    std::snprintf(line, sizeof line, "| %s | %s | %s | %zu | %.0f | %.2f / %.2f | %.2f | %.1f %% | %.1f | %.1f |\n",
-                  r.kase.grade.c_str(), r.kase.with_current ? "0.15 m/s" : "none",
-                  r.kase.exit_fix ? "entry + exit" : "entry, stride ±5 %", r.dives, r.mean_distance_m,
-                  r.mean_rms_percent, r.max_rms_percent, r.mean_final_percent, 100.0 * r.coverage_95,
-                  r.mean_heading_rms_deg, r.mean_kick_error_percent);
+    if (families) out += "| " + r.kase.family + " ";
+    std::snprintf(line, sizeof line,
+                  "| %s | %s | %s | %zu | %.0f | %.2f / %.2f | %.2f | %.1f %% | %.1f | %.1f |\n",
+                  r.kase.grade.c_str(), current_label(r.kase).c_str(),
+                  r.kase.exit_fix ? "entry + exit" : "entry, stride ±5 %", r.dives,
+                  r.mean_distance_m, r.mean_rms_percent, r.max_rms_percent, r.mean_final_percent,
+                  100.0 * r.coverage_95, r.mean_heading_rms_deg, r.mean_kick_error_percent);
     out += line;
   }
   return out;

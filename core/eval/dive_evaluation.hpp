@@ -15,9 +15,13 @@ struct DiveEvaluationSettings {
   double duration_s = 2400.0;
   double rate_hz = 50.0;
   double current_speed_mps = 0.15;  // "with current" dives: this speed, direction drawn per seed
+  // The simulator's model family (sim/field_conditions.hpp); a family with its own current
+  // (turning and growing) uses it for the "with current" dives.
+  std::string family = "standard";
 };
 
 struct DiveCase {
+  std::string family = "standard";
   std::string grade;
   bool with_current = false;
   bool exit_fix = true;  // false: entry fix only, stride known to 5 %

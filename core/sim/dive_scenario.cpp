@@ -2,6 +2,7 @@
 // figure-eight for the magnetometer, descent, swim legs of kicking with glides, hovering rests
 // and turns at changing depths, ascent, a safety stop at 5 m, surfacing. GPS fixes at entry and
 // exit; an optional constant water current.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -22,7 +23,9 @@ struct DivePlanBuilder {
   double heading_deg = 0.0;
   double depth_m = 0.0;
 
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(random);
+  }
   void add(double duration_s, MotionMode mode, double cadence_hz = 0.0) {
     DiveSegment segment;
     segment.duration_s = duration_s;
@@ -53,8 +56,9 @@ void add_swim_legs(DivePlanBuilder& plan, double leg_budget_s) {
   const double start_s = plan.total_s();
   bool first = true;
   while (first || plan.total_s() - start_s < leg_budget_s - 60.0) {
-    if (!first) plan.heading_deg = wrap_360(plan.heading_deg + (plan.uniform(0, 1) < 0.5 ? -1 : 1) *
-                                                                   plan.uniform(40.0, 160.0));
+    if (!first)
+      plan.heading_deg = wrap_360(plan.heading_deg +
+                                  (plan.uniform(0, 1) < 0.5 ? -1 : 1) * plan.uniform(40.0, 160.0));
     plan.depth_m = plan.uniform(8.0, 22.0);
     const double remaining_s = leg_budget_s - (plan.total_s() - start_s);
     const double leg_s = std::max(40.0, std::min(plan.uniform(60.0, 200.0), remaining_s));
@@ -75,10 +79,26 @@ void add_ascent(DivePlanBuilder& plan, double safety_stop_s) {
   plan.add(30.0, MotionMode::rest);
 }
 
+// The drag family's diver: each leg's stride differs (trim, effort) and its cadence wanders. A
+// separate random stream, so that the plan itself stays the standard family's.
+void vary_legs(std::vector<DiveSegment>& segments, const FieldConditions& field,
+               std::uint64_t seed) {
+  if (field.leg_stride_spread <= 0.0 && field.cadence_wander <= 0.0) return;
+  std::mt19937_64 random(seed ^ 0x1e95ULL);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> phase(0.0, 6.283185307179586);
+  for (DiveSegment& segment : segments) {
+    if (segment.mode != MotionMode::kick) continue;
+    segment.stride_factor = std::clamp(1.0 + field.leg_stride_spread * normal(random), 0.8, 1.2);
+    segment.cadence_phase_rad = phase(random);
+  }
+}
+
 }  // namespace
 
 Scenario make_dive_scenario(const ScenarioSettings& settings) {
-  const double duration_s = settings.duration_s > 0.0 ? settings.duration_s : kDefaultDiveDuration_s;
+  const double duration_s =
+      settings.duration_s > 0.0 ? settings.duration_s : kDefaultDiveDuration_s;
   if (duration_s < kShortestDive_s) {
     throw std::invalid_argument("a dive needs at least " + std::to_string(kShortestDive_s) +
                                 " s (surface calibration, descent, one leg, ascent, stop)");
@@ -102,10 +122,13 @@ Scenario make_dive_scenario(const ScenarioSettings& settings) {
   DiverBody body;
   body.stride_m = plan.uniform(0.7, 1.0);
   scenario.stride_m = body.stride_m;
-  DiverMotion diver(scenario.path, body, scenario.current_enu_mps, settings.seed ^ 0x5eedULL);
+  vary_legs(plan.segments, settings.field, settings.seed);
+  DiverMotion diver(scenario.path, body, scenario.current_enu_mps, settings.seed ^ 0x5eedULL,
+                    settings.field, plan.total_s());
   diver.set_heading_deg(plan.heading_deg);
-  scenario.path.push(Eigen::Vector3d::Zero(), attitude_from_heading_pitch_roll(plan.heading_deg, 0, 0),
-                     MotionMode::rest, 0, 0.0);
+  scenario.path.push(Eigen::Vector3d::Zero(),
+                     attitude_from_heading_pitch_roll(plan.heading_deg, 0, 0), MotionMode::rest, 0,
+                     0.0);
   for (const DiveSegment& segment : plan.segments) diver.run(segment);
   scenario.fix_times_s = {0.0, scenario.path.duration_s()};
   return scenario;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <random>
 
+#include "sim/field_conditions.hpp"
 #include "sim/kinematic_path.hpp"
 
 namespace divenav {
@@ -12,11 +13,13 @@ namespace divenav {
 struct DiveSegment {
   double duration_s = 0.0;
   MotionMode mode = MotionMode::rest;
-  double heading_deg = 0.0;  // swim direction to turn to
-  double depth_m = 0.0;      // depth to go to
-  double cadence_hz = 0.0;   // fin-kick cycles per second (kick segments)
-  bool figure_eight = false;  // magnetometer calibration rotation at the surface
-  bool still = false;         // device motionless (on the boat, before entry)
+  double heading_deg = 0.0;        // swim direction to turn to
+  double depth_m = 0.0;            // depth to go to
+  double cadence_hz = 0.0;         // fin-kick cycles per second (kick segments)
+  bool figure_eight = false;       // magnetometer calibration rotation at the surface
+  bool still = false;              // device motionless (on the boat, before entry)
+  double stride_factor = 1.0;      // this leg's stride over the diver's (drag family)
+  double cadence_phase_rad = 0.0;  // phase of the within-leg cadence wander (drag family)
 };
 
 struct DiverBody {
@@ -36,8 +39,11 @@ struct DiverBody {
 
 class DiverMotion {
  public:
+  // `field`: mounting, stride change, turning current and the motion family over a dive planned
+  // to last `planned_duration_s`.
   DiverMotion(KinematicPath& path, const DiverBody& body, const Eigen::Vector3d& current_enu_mps,
-              std::uint64_t seed);
+              std::uint64_t seed, const FieldConditions& field = {},
+              double planned_duration_s = 0.0);
   void run(const DiveSegment& segment);
   [[nodiscard]] double time_s() const { return t_s_; }
   [[nodiscard]] double depth_m() const { return depth_m_; }
@@ -49,13 +55,22 @@ class DiverMotion {
   void update_heading(const DiveSegment& segment, double dt);
   void update_speed(const DiveSegment& segment, double dt);
   void update_depth(const DiveSegment& segment, double dt);
-  void update_kick(const DiveSegment& segment, double dt);
-  [[nodiscard]] Eigen::Quaterniond attitude(const DiveSegment& segment, double segment_time_s) const;
+  void update_kick(const DiveSegment& segment, double segment_time_s, double dt);
+  [[nodiscard]] Eigen::Quaterniond attitude(const DiveSegment& segment,
+                                            double segment_time_s) const;
   [[nodiscard]] Eigen::Vector3d body_offset_m() const;
+  [[nodiscard]] double stride_now_m(const DiveSegment& segment) const;
+  [[nodiscard]] double cadence_now_hz(const DiveSegment& segment, double segment_time_s) const;
+  [[nodiscard]] Eigen::Vector3d current_now_enu_mps() const;
+  void update_drag_speed(const DiveSegment& segment, double segment_time_s, double dt);
 
   KinematicPath& path_;
   DiverBody body_;
   Eigen::Vector3d current_enu_mps_;
+  FieldConditions field_;
+  double planned_duration_s_ = 0.0;
+  Eigen::Quaterniond device_to_body_ = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d drift_enu_m_ = Eigen::Vector3d::Zero();  // carried by the current so far
   std::mt19937_64 random_;
   double t_s_ = 0.0;
   Eigen::Vector2d water_position_en_m_ = Eigen::Vector2d::Zero();

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/field_conditions.hpp"
 #include "sim/kinematic_path.hpp"
 
 namespace divenav {
@@ -16,6 +17,7 @@ struct ScenarioSettings {
   double duration_s = 0.0;  // 0 = the scenario's own default
   double internal_step_s = 0.0025;
   Eigen::Vector2d current_en_mps = Eigen::Vector2d::Zero();  // water current (dive only)
+  FieldConditions field;  // mounting, changing stride and current, motion family (dive only)
 };
 
 struct Scenario {

@@ -20,7 +20,11 @@ struct SimulationSettings {
   double rate_hz = 100.0;
   double site_lat_deg = 52.6291;  // the seed's example fix
   double site_lon_deg = 1.2923;
-  MagneticField field{0.6, 66.9, 49.4};  // roughly the site's geomagnetic field
+  // The site's geomagnetic field: the World Magnetic Model's on `date_year` when it can be found
+  // (so that a log processed without --declination gets the same declination back), else this.
+  MagneticField field{0.6, 66.9, 49.4};
+  bool field_from_model = true;
+  double date_year = 2026.0;  // written to the log as metadata "date"
   double surface_pressure_hpa = 1013.25;
   Water water = Water::sea;
   double fix_sigma_m = 3.0;  // 1σ per axis of the surface GPS fixes
