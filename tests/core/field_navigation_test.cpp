@@ -108,3 +108,29 @@ TEST(FieldNavigation, NaNSamplesAreSurvived) {
 
 }  // namespace
 }  // namespace divenav
+
+namespace divenav {
+namespace {
+
+// A wreck's anomaly of 20 µT across the horizontal field (about 19 µT here) for two minutes: a
+// compass followed blindly would turn the heading by up to atan(20/19) ≈ 46°. Its strength and
+// dip give it away near its peak, where the compass is skipped and the heading rides on the gyro;
+// its tails (below 15 % in strength and 5° in dip) still bend the heading: measured 12.4° at
+// worst (seed 41), against 46° for a compass followed blindly.
+TEST(FieldNavigation, AMagneticAnomalyDoesNotTurnTheHeading) {
+  SimulationSettings settings = phone_dive(41, 1200.0, 25.0);
+  settings.scenario.field.anomalies.push_back({500.0, 120.0, Eigen::Vector3d(20.0, 0.0, 0.0)});
+  const Simulation sim = simulate(settings);
+  const ProcessResult result = process_simulation(sim);
+  double worst_inside = 0.0;
+  for (std::size_t i = 0; i < result.track.size(); ++i) {
+    const double t = result.track.t_s[i];
+    if (t > 500.0 && t < 620.0 && !std::isnan(result.track.heading_deg[i])) {
+      worst_inside = std::max(worst_inside, std::abs(heading_error_deg(result.track, sim, i)));
+    }
+  }
+  EXPECT_LT(worst_inside, 15.0);
+}
+
+}  // namespace
+}  // namespace divenav
