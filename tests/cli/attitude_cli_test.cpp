@@ -2,6 +2,8 @@
 // (scripts/attitude_figures.sh) reads, with and without the calibration `process` applies.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "support/test_paths.hpp"
@@ -37,9 +39,13 @@ TEST(AttitudeCommands, EvaluateAttitudeScoresASimulatedDiveAfterCalibration) {
                               &output),
             0)
       << output;
+  // The declination the simulator used (the World Magnetic Model's at its site).
+  std::ifstream sensors(dir / "sensors.json");
+  const double declination_deg =
+      nlohmann::json::parse(sensors)["site"]["declination_deg"].get<double>();
   const std::string files = "'" + (dir / "log.csv").string() + "' '" +
                             (dir / "truth.csv").string() + "' --method smoother --format csv " +
-                            "--declination 0.6";
+                            "--declination " + std::to_string(declination_deg);
   std::string raw;
   std::string calibrated;
   ASSERT_EQ(test::run_divenav("evaluate-attitude " + files, &raw), 0) << raw;
