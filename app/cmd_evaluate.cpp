@@ -8,6 +8,7 @@
 #include "command_registry.hpp"
 #include "eval/dive_evaluation.hpp"
 #include "io/file_text.hpp"
+#include "sim/field_conditions.hpp"
 
 namespace divenav::cli {
 namespace {
@@ -19,6 +20,7 @@ struct EvaluateOptions {
   double rate_hz = 50.0;
   std::optional<std::string> grades;
   std::optional<std::string> out;
+  std::string family = "standard";
   bool quiet = false;
 };
 
@@ -34,6 +36,8 @@ void declare(CLI::App& app, EvaluateOptions& o) {
       ->type_name("GRADE,...")
       ->default_str(fmt::format("{}", fmt::join(DiveEvaluationSettings{}.grades, ",")));
   app.add_option("--out", o.out, "also write the markdown table here")->type_name("FILE");
+  app.add_option("--family", o.family, "simulator model family (docs/simulator.md)")
+      ->check(CLI::IsMember(model_family_names()));
   app.add_flag("--quiet", o.quiet, "no progress lines on stderr");
 }
 
@@ -44,6 +48,7 @@ int run_evaluate(const EvaluateOptions& o) {
   }
   settings.duration_s = o.duration_s;
   settings.rate_hz = o.rate_hz;
+  settings.family = o.family;
   if (const auto& grades = o.grades) {
     settings.grades.clear();
     std::string rest = *grades;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "command_registry.hpp"
+#include "sim/field_conditions.hpp"
 #include "sim/sensor_grade.hpp"
 #include "sim/simulator.hpp"
 
@@ -29,6 +30,7 @@ struct SimulateOptions {
   double duration_s = 0.0;
   std::string grade = "mems-good";
   std::optional<std::string> current;
+  std::optional<std::string> family;
   bool no_mag = false;
   bool no_pressure = false;
 };
@@ -50,6 +52,9 @@ void declare(CLI::App& app, SimulateOptions& o) {
   app.add_option("--grade", o.grade, "sensor grade (noise, biases, misalignment)")
       ->check(CLI::IsMember(sensor_grade_names()));
   app.add_option("--current", o.current, "water current east and north in m/s")->type_name("E,N");
+  app.add_option("--family", o.family,
+                 "dive model family: field conditions or another motion model (docs/simulator.md)")
+      ->check(CLI::IsMember(model_family_names()));
   app.add_flag("--no-mag", o.no_mag, "no magnetometer columns");
   app.add_flag("--no-pressure", o.no_pressure, "no pressure column");
 }
@@ -60,6 +65,13 @@ int run_simulate(const SimulateOptions& o) {
   settings.scenario.seed = o.seed;
   settings.scenario.duration_s = o.duration_s;
   if (const auto& current = o.current) settings.scenario.current_en_mps = parse_current(*current);
+  if (const auto& name = o.family) {
+    if (o.scenario != "dive")
+      throw std::invalid_argument("--family applies to the dive scenario only");
+    const ModelFamily family = draw_model_family(*name, o.seed, o.duration_s);
+    settings.scenario.field = family.conditions;
+    if (!o.current) settings.scenario.current_en_mps = family.start_current_en_mps;
+  }
   settings.rate_hz = o.rate_hz;
   settings.grade = o.grade;
   settings.with_magnetometer = !o.no_mag;

@@ -39,13 +39,12 @@ Eigen::Quaterniond initial_vehicle_attitude(const SensorLog& rows, double declin
 
 // The seed's vehicle experiments integrate the (calibrated) gyro alone from the initial
 // attitude: a board's accelerations would pull any gravity correction off the vertical.
-AttitudeEstimate integrate_vehicle_attitude(const SensorLog& rows,
-                                            const ProcessSettings& settings) {
+AttitudeEstimate integrate_vehicle_attitude(const SensorLog& rows, double declination_deg) {
   AttitudeEstimate estimate;
   estimate.method = AttitudeMethod::strapdown;
   estimate.device_to_enu =
       integrate_rates(rows.t_s, rows.gyro_radps,
-                      initial_vehicle_attitude(rows, settings.declination_deg.value_or(0.0)),
+                      initial_vehicle_attitude(rows, declination_deg),
                       {StrapdownScheme::quaternion, rows.sample_timing(), true});
   estimate.heading_deg = headings_of(estimate.device_to_enu);
   estimate.heading_sigma_deg.assign(rows.size(), std::numeric_limits<double>::quiet_NaN());
@@ -72,21 +71,21 @@ std::optional<double> removed_gyro_bias_sigma_radps(const NavigationCalibration&
 
 AttitudeStageResult estimate_grid_attitude(const SampleGrid& grid,
                                            const NavigationCalibration& calibration,
-                                           const ProcessSettings& settings) {
+                                           const ProcessSettings& settings,
+                                           const DeclinationChoice& declination) {
   const SensorLog& rows = grid.samples;
   AttitudeStageResult result;
   result.compass_heading_sigma_deg = calibration.compass_heading_sigma_deg;
   result.compass_uncalibrated = calibration.mag_uncalibrated;
-  if (!settings.declination_deg && rows.has_mag()) {
-    result.notes.warnings.push_back(
-        "magnetic declination not given (--declination): headings are magnetic");
-  }
   if (settings.platform == Platform::vehicle && !settings.attitude_method) {
-    result.estimate = integrate_vehicle_attitude(rows, settings);
+    result.estimate = integrate_vehicle_attitude(rows, declination.declination_deg);
     return result;
   }
   AttitudeSettings attitude;
-  attitude.setup.declination_deg = settings.declination_deg.value_or(0.0);
+  attitude.setup.declination_deg = declination.declination_deg;
+  if (declination.model_field) {
+    attitude.setup.model_dip_deg = declination.model_field->field.inclination_deg;
+  }
   // Instantaneous samples (the simulator's, or a device that says so) integrate best with the
   // mean of the two end rates; interval means with the end sample.
   attitude.strapdown.timing = rows.sample_timing();

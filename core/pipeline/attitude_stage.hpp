@@ -9,6 +9,7 @@
 
 #include "attitude/attitude_estimate.hpp"
 #include "calib/navigation_calibration.hpp"
+#include "geo/site_declination.hpp"
 #include "pipeline/process_settings.hpp"
 #include "pipeline/sample_grid.hpp"
 #include "pipeline/stage_notes.hpp"
@@ -37,6 +38,7 @@ struct AttitudeStageResult {
 
 [[nodiscard]] AttitudeStageResult estimate_grid_attitude(const SampleGrid& grid,
                                                          const NavigationCalibration& calibration,
-                                                         const ProcessSettings& settings);
+                                                         const ProcessSettings& settings,
+                                                         const DeclinationChoice& declination);
 
 }  // namespace divenav

@@ -57,8 +57,11 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   note_calibration(r.calibration, r.summary);
   report(progress, cancel, 0.1, "reading rows");
   const SampleGrid grid = make_sample_grid(log, r.calibration.calibration);
-  r.site = locate_site(log, settings.extra_fixes);
+  r.site = locate_site(log, settings.extra_fixes, settings.declination_deg);
   take_notes(r.site.notes, r.summary);
+  r.summary.declination_deg = r.site.declination.declination_deg;
+  r.summary.declination_source = r.site.declination.source;
+  r.summary.declination_detail = r.site.declination.detail;
   report(progress, cancel, 0.1, "depth");
   DepthSettings depth;
   depth.water = settings.water;
@@ -70,7 +73,7 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
     r.summary.depth_sigma_m = r.depth.depth_sigma_m;
   }
   report(progress, cancel, 0.2, "attitude");
-  r.attitude = estimate_grid_attitude(grid, r.calibration, settings);
+  r.attitude = estimate_grid_attitude(grid, r.calibration, settings, r.site.declination);
   take_notes(r.attitude.notes, r.summary);
   r.headings = r.attitude.comparison;
   report(progress, cancel, 0.5, "motion modes");

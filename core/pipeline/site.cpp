@@ -17,7 +17,30 @@ std::vector<LocalFix> Site::local_fixes() const {
   return out;
 }
 
-Site locate_site(const SensorLog& log, const std::vector<SurfaceFix>& extra_fixes) {
+namespace {
+
+// `--declination`, else the World Magnetic Model's at the first fix (or the log's position
+// metadata) on the log's date.
+DeclinationChoice site_declination(const SensorLog& log, const Site& site,
+                                   std::optional<double> given_deg) {
+  DeclinationRequest request;
+  request.given_deg = given_deg;
+  request.has_magnetometer = log.has_mag();
+  request.date_text = log.meta("date");
+  if (!site.fixes.empty()) {
+    request.site = LatLon{site.fixes.front().lat_deg, site.fixes.front().lon_deg};
+  } else if (const auto lat = metadata_number(log, "latitude_deg"),
+             lon = metadata_number(log, "longitude_deg");
+             lat && lon) {
+    request.site = LatLon{*lat, *lon};
+  }
+  return choose_declination(request);
+}
+
+}  // namespace
+
+Site locate_site(const SensorLog& log, const std::vector<SurfaceFix>& extra_fixes,
+                 std::optional<double> given_declination_deg) {
   Site site;
   site.fixes = log.fixes;
   site.fixes.insert(site.fixes.end(), extra_fixes.begin(), extra_fixes.end());
@@ -38,6 +61,9 @@ Site locate_site(const SensorLog& log, const std::vector<SurfaceFix>& extra_fixe
     }
   }
   site.gravity_mps2 = normal_gravity_mps2(site.latitude_deg);
+  site.declination = site_declination(log, site, given_declination_deg);
+  site.notes.warnings.insert(site.notes.warnings.end(), site.declination.warnings.begin(),
+                             site.declination.warnings.end());
   return site;
 }
 
