@@ -51,7 +51,9 @@ bool mentions(const std::vector<std::string>& warnings, const std::string& text)
 TEST(DeadReckoningHealth, AGapIsCrossedAndWidensTheEllipse) {
   DeadReckoningInput gapped = straight_east(200.0, 100.0, 102.0);
   DeadReckoningInput whole = straight_east(200.0);
-  gapped.heading_sigma_deg = whole.heading_sigma_deg = 0.0;
+  // No heading bias (an empty per-row σ): the comparison isolates the gap.
+  gapped.heading_sigma_deg.clear();
+  whole.heading_sigma_deg.clear();
   const DeadReckoningSettings settings = exact_settings();
   const DeadReckoningResult with_gap = reconstruct_dive(gapped, settings);
   const DeadReckoningResult without = reconstruct_dive(whole, settings);
@@ -76,8 +78,8 @@ TEST(DeadReckoningHealth, NonFiniteRowsAreWarnedAboutAndTheTrackStaysFinite) {
   input.fixes = {{0.0, {0.0, 0.0}, 3.0}};
   DeadReckoningInput clean = straight_east(300.0);
   clean.fixes = input.fixes;
-  input.heading_sigma_deg = clean.heading_sigma_deg =
-      0.0;  // no heading bias to blur the comparison
+  input.heading_sigma_deg.clear();  // no heading bias to blur the comparison
+  clean.heading_sigma_deg.clear();
   const DeadReckoningResult result = reconstruct_dive(input, DeadReckoningSettings{});
   const DeadReckoningResult reference = reconstruct_dive(clean, DeadReckoningSettings{});
   for (std::size_t i = 0; i < result.position_en_m.size(); ++i) {
@@ -95,7 +97,7 @@ TEST(DeadReckoningHealth, NonFiniteRowsAreWarnedAboutAndTheTrackStaysFinite) {
 TEST(DeadReckoningHealth, TimeGoingBackwardsIsWarnedAboutNotIntegrated) {
   DeadReckoningInput input = straight_east(100.0);
   input.t_s[300] = input.t_s[299] - 0.05;  // one timestamp out of order
-  input.heading_sigma_deg = 0.0;
+  input.heading_sigma_deg.clear();
   const DeadReckoningResult result = reconstruct_dive(input, exact_settings());
   EXPECT_TRUE(mentions(result.warnings, "1 steps where time goes backwards"));
   for (const auto& p : result.cov_en_m2) ASSERT_TRUE(positive_semi_definite(p));
