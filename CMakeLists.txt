@@ -13,6 +13,8 @@ endif()
 option(DIVENAV_BUILD_UI "Build the Qt6 + VTK desktop window" ON)
 option(DIVENAV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DIVENAV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DIVENAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (./run.sh sanitize)" OFF)
+option(DIVENAV_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; ./run.sh fuzz)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
@@ -22,6 +24,15 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(DIVENAV_SANITIZE OR DIVENAV_BUILD_FUZZERS)
+  # Every object, so a bad access in core/ is caught wherever it is called from; UB aborts.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(DIVENAV_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(core)
 if(DIVENAV_BUILD_UI)
@@ -36,8 +47,13 @@ endif()
 if(DIVENAV_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+if(DIVENAV_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
 
-# Debian package: `cpack -G DEB` in the build directory (packaging/README.md).
+# Install rules, the manual page and the package's tests; then the Debian package:
+# `cpack -G DEB` in the build directory (packaging/README.md).
+add_subdirectory(packaging)
 set(CPACK_GENERATOR "DEB")
 set(CPACK_PACKAGE_NAME "divenav")
 set(CPACK_PACKAGE_CONTACT "DiveNav engineers <divenav@localhost>")
@@ -45,4 +61,9 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Reconstruct a SCUBA diver's 3-D track fro
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "Reconstruct a SCUBA diver's 3-D track from an inertial log
+ DiveNav turns the log of a small inertial device (accelerometer, gyroscope, magnetometer,
+ pressure sensor) into a 3-D track with error ellipses, and simulates dives with ground truth.
+ It has a Qt window with a 3-D view and headless commands for scripts.")
+set(CPACK_STRIP_FILES ON)
 include(CPack)

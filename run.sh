@@ -4,6 +4,11 @@
 #                    (headless simulate + process when there is no display)
 #   ./run.sh test    install what is missing, build, run the whole test suite
 #   ./run.sh build   install what is missing and build only
+#   ./run.sh sanitize          the whole suite under ASan + UBSan in build-sanitize/
+#                              (DIVENAV_SANITIZE_UI=OFF: without the window and its tests)
+#   ./run.sh fuzz [SECONDS]    builds the libFuzzer targets (clang, core only) in build-fuzz/ and
+#                              runs each SECONDS (default 60) on tests/fuzz/corpus/; fails on any
+#                              crash, leak or timeout
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
@@ -56,9 +61,74 @@ run_tests() {
   xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir "$BUILD_DIR" --output-on-failure -j 2
 }
 
+# ASan + UBSan: any report aborts the process, so the test that ran it fails.
+export_sanitizer_options() {
+  export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+}
+
+sanitize() {
+  install_missing_packages
+  local dir="$ROOT/build-sanitize" launcher=()
+  if command -v ccache >/dev/null; then
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    export CCACHE_BASEDIR="$ROOT"
+  fi
+  cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIVENAV_SANITIZE=ON \
+    -DDIVENAV_BUILD_BENCHMARKS=OFF -DDIVENAV_BUILD_UI="${DIVENAV_SANITIZE_UI:-ON}" \
+    "${launcher[@]}" >/dev/null
+  cmake --build "$dir"
+  export_sanitizer_options
+  # The package test runs cpack on this build: not what sanitizers are for, and slow.
+  xvfb-run -a -s "-screen 0 1280x1024x24" \
+    ctest --test-dir "$dir" --output-on-failure -j 2 -E package-installs-and-runs
+}
+
+fuzz() {
+  install_missing_packages
+  local seconds=${1:-60} dir="$ROOT/build-fuzz" launcher=()
+  if command -v ccache >/dev/null; then
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    export CCACHE_BASEDIR="$ROOT"
+  fi
+  cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DDIVENAV_BUILD_FUZZERS=ON \
+    -DDIVENAV_BUILD_UI=OFF -DDIVENAV_BUILD_TESTS=OFF -DDIVENAV_BUILD_BENCHMARKS=OFF \
+    "${launcher[@]}" >/dev/null
+  local targets=()
+  for source in "$ROOT"/tests/fuzz/fuzz_*.cpp; do
+    targets+=("$(basename "$source" .cpp)")
+  done
+  cmake --build "$dir" --target "${targets[@]}"
+  export_sanitizer_options
+  local failed=() log
+  for target in "${targets[@]}"; do
+    local name=${target#fuzz_}
+    # The corpus grows in the build folder; the seeds in the repository are only read.
+    mkdir -p "$dir/corpus/$name" "$dir/artifacts/$name"
+    log="$dir/$target.log"
+    echo "run.sh: fuzzing $name for $seconds s"
+    if "$dir/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -max_len=65536 -print_final_stats=1 -artifact_prefix="$dir/artifacts/$name/" \
+      "$dir/corpus/$name" "$ROOT/tests/fuzz/corpus/$name" >"$log" 2>&1; then
+      grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$log" | sed "s/^/  $name: /"
+    else
+      failed+=("$name")
+      tail -40 "$log" >&2
+    fi
+  done
+  if [ ${#failed[@]} -gt 0 ]; then
+    echo "run.sh: fuzz: crashes, leaks or timeouts in: ${failed[*]} (inputs in $dir/artifacts/)" >&2
+    exit 1
+  fi
+  echo "run.sh: fuzz: no crash, leak or timeout in ${targets[*]}"
+}
+
 case "${1:-}" in
   demo) demo ;;
   test) run_tests ;;
   build) build ;;
-  *) echo "usage: ./run.sh demo|test|build" >&2; exit 2 ;;
+  sanitize) sanitize ;;
+  fuzz) fuzz "${2:-60}" ;;
+  *) echo "usage: ./run.sh demo|test|build|sanitize|fuzz [SECONDS]" >&2; exit 2 ;;
 esac
