@@ -61,9 +61,9 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Reconstruct a SCUBA diver's 3-D track fro
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "Reconstruct a SCUBA diver's 3-D track from an inertial log
- DiveNav turns the log of a small inertial device (accelerometer, gyroscope, magnetometer,
- pressure sensor) into a 3-D track with error ellipses, and simulates dives with ground truth.
- It has a Qt window with a 3-D view and headless commands for scripts.")
+# The long description; CPack puts the summary above it and indents every line.
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "DiveNav turns the log of a small inertial device (accelerometer, gyroscope,
+magnetometer, pressure sensor) into a 3-D track with error ellipses, and simulates dives with
+ground truth. It has a Qt window with a 3-D view and headless commands for scripts.")
 set(CPACK_STRIP_FILES ON)
 include(CPack)
