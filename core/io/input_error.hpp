@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace divenav {
 
@@ -24,5 +25,13 @@ class InputError : public std::runtime_error {
 // "FILE:LINE:COLUMN: text" — shared by errors and warnings so both point at the same place.
 [[nodiscard]] std::string format_location(const std::string& file, std::size_t line,
                                           std::size_t column, const std::string& text);
+
+// Input text as it may appear in a message: control bytes and bytes that are not UTF-8 are
+// written as C escapes (\t, \x7f), so a binary file cannot garble the terminal, and text longer
+// than `max_chars` is cut with "...". Valid UTF-8 (µT, °C) is kept as it is.
+[[nodiscard]] std::string escape_input(std::string_view text, std::size_t max_chars = 80);
+
+// True when `text` holds bytes no text file has (NUL and other control bytes besides tab, CR, LF).
+[[nodiscard]] bool looks_binary(std::string_view text);
 
 }  // namespace divenav

@@ -10,6 +10,7 @@
 #include "io/file_text.hpp"
 #include "io/input_error.hpp"
 #include "io/log_columns.hpp"
+#include "io/sensor_range.hpp"
 
 namespace divenav {
 namespace {
@@ -80,12 +81,12 @@ void LogParser::read_fix(std::string_view value, std::size_t value_column) {
     const std::size_t column = value_column + position;
     const std::size_t equals = token.find('=');
     if (equals == std::string_view::npos) {
-      fail(column, "fix: expected key=value, found '" + std::string(token) + "'");
+      fail(column, "fix: expected key=value, found '" + escape_input(token) + "'");
     }
     const std::string key(token.substr(0, equals));
     double number = 0.0;
     if (parse_number(token.substr(equals + 1), number) != NumberStatus::ok) {
-      fail(column + equals + 1, "fix: '" + key + "' needs a finite number");
+      fail(column + equals + 1, "fix: '" + escape_input(key) + "' needs a finite number");
     }
     if (key == "t") {
       fix.t_s = number;
@@ -98,7 +99,7 @@ void LogParser::read_fix(std::string_view value, std::size_t value_column) {
     } else if (key == "sigma_m") {
       fix.sigma_m = number;
     } else {
-      fail(column, "fix: unknown key '" + key + "' (expected t, lat, lon, sigma_m)");
+      fail(column, "fix: unknown key '" + escape_input(key) + "' (expected t, lat, lon, sigma_m)");
     }
     position = end;
   }
@@ -119,7 +120,7 @@ void LogParser::read_comment(std::string_view line) {
   const std::size_t value_column = value_start + 1;
   if (key == "divenav-log") {
     if (value != "1") {
-      fail(value_column, "unsupported divenav-log version '" + std::string(value) +
+      fail(value_column, "unsupported divenav-log version '" + escape_input(value) +
                              "' (this program reads version 1)");
     }
   } else if (key == "device") {
@@ -136,7 +137,7 @@ void LogParser::require_columns(std::string_view line) const {
     for (int axis = 0; axis < axes; ++axis) {
       if (!has(channel, axis)) {
         fail(1, std::string("header lacks a required column: ") + expected + " (header is '" +
-                    std::string(line) + "')");
+                    escape_input(line) + "')");
       }
     }
   };
@@ -163,6 +164,10 @@ void LogParser::reserve_rows(std::size_t first_row_bytes) {
 }
 
 void LogParser::read_header(std::string_view line) {
+  if (looks_binary(line)) {
+    fail(1, "this is a binary file, not a text sensor log (it starts '" + escape_input(line, 24) +
+                "'); DiveNav reads CSV logs, see docs/formats.md");
+  }
   split_csv_line(line, fields_);
   for (const FieldSpan& field : fields_) {
     HeaderColumn column{std::string(field.text), std::nullopt};
@@ -174,7 +179,7 @@ void LogParser::read_header(std::string_view line) {
     if (column.meaning) {
       auto& seen = presence_[static_cast<std::size_t>(column.meaning->channel)]
                             [static_cast<std::size_t>(column.meaning->axis)];
-      if (seen) fail(field.column, "column '" + column.name + "' repeats a quantity");
+      if (seen) fail(field.column, "column '" + escape_input(column.name) + "' repeats a quantity");
       seen = true;
     } else {
       log_.ignored_columns.push_back(column.name);
@@ -231,17 +236,21 @@ void LogParser::read_row(std::string_view line) {
     double number = 0.0;
     const NumberStatus status = parse_number(fields_[i].text, number);
     if (status == NumberStatus::invalid) {
-      fail(fields_[i].column, "column '" + header_[i].name + "': '" + std::string(fields_[i].text) +
-                                  "' is not a number");
+      fail(fields_[i].column, "column '" + escape_input(header_[i].name) + "': '" +
+                                  escape_input(fields_[i].text) + "' is not a number");
     }
     if (status == NumberStatus::not_finite) {
-      fail(fields_[i].column, "column '" + header_[i].name + "': '" + std::string(fields_[i].text) +
-                                  "' is not a finite number");
+      fail(fields_[i].column, "column '" + escape_input(header_[i].name) + "': '" +
+                                  escape_input(fields_[i].text) + "' is not a finite number");
     }
     const auto channel = static_cast<std::size_t>(meaning->channel);
     const auto axis = static_cast<std::size_t>(meaning->axis);
     columns[channel][axis] = fields_[i].column;
-    if (status == NumberStatus::ok) values[channel][axis] = meaning->scale * number + meaning->offset;
+    if (status != NumberStatus::ok) continue;
+    const double value = meaning->scale * number + meaning->offset;
+    const std::string impossible = out_of_range_reason(meaning->channel, value);
+    if (!impossible.empty()) fail(fields_[i].column, "column '" + escape_input(header_[i].name) + "': " + impossible);
+    values[channel][axis] = value;
   }
   const auto at = [](Channel c) { return static_cast<std::size_t>(c); };
   const double t_s = values[at(Channel::time)][0];

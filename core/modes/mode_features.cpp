@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "math/rotation.hpp"
 #include "signal/fir_design.hpp"
@@ -102,7 +103,23 @@ std::vector<double> forward_acceleration(const std::vector<Eigen::Vector3d>& acc
   return out;
 }
 
+// Says what a too slow log allows, in the user's terms (the issue-14 finding: a 1 Hz log).
+std::string too_slow_message(double rate_hz, const ModeFeatureSettings& settings) {
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "the IMU samples at %.3g Hz, too slowly for motion modes and fin kicks: the "
+                "seed's %.3g-%.3g Hz band-pass needs a rate above %.3g Hz. Modes are 'unknown' "
+                "and no distance comes from kicks; depth, attitude and GPS fixes are still used",
+                rate_hz, settings.band_low_hz, settings.band_high_hz,
+                slowest_feature_rate_hz(settings));
+  return text;
+}
+
 }  // namespace
+
+double slowest_feature_rate_hz(const ModeFeatureSettings& settings) {
+  return std::max(settings.band_low_hz / (0.9 * 0.5), 2.0 * settings.smooth_hz);
+}
 
 ModeFeatures compute_mode_features(const SensorLog& log, const ModeFeatureSettings& settings) {
   ModeFeatures f;
@@ -111,6 +128,11 @@ ModeFeatures compute_mode_features(const SensorLog& log, const ModeFeatureSettin
   const auto block =
       static_cast<std::size_t>(std::max(1.0, std::floor(f.imu.rate_hz / settings.feature_rate_hz)));
   f.rate_hz = f.imu.rate_hz / static_cast<double>(block);
+  if (f.rate_hz <= slowest_feature_rate_hz(settings)) {
+    f.unavailable = too_slow_message(f.rate_hz, settings);
+    f.rate_hz = 0.0;
+    return f;
+  }
   std::vector<Eigen::Vector3d> gyro;
   block_means(log, block, f, gyro);
   const double nyquist_hz = 0.5 * f.rate_hz;

@@ -12,6 +12,7 @@
 //    +x (forward) axis from a gyro-propagated gravity estimate (the deceleration of a glide).
 #include <Eigen/Core>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "io/sensor_log.hpp"
@@ -59,11 +60,17 @@ struct ModeFeatures {
   bool causal = false;
   double band_delay_s = 0.0;   // 0: zero-phase
   double band_settle_s = 0.0;  // transient length at each end
+  std::string unavailable;     // why the features are empty (e.g. a too slow log); "" otherwise
 
   [[nodiscard]] std::size_t size() const { return t_s.size(); }
 };
 
-// Empty features (size 0) for a log with fewer IMU samples than one filter length.
+// The slowest frame rate whose Nyquist band holds the seed's filters: the band-pass's upper edge
+// is held at 0.9 x Nyquist, so its lower edge (and the low-pass) must lie below that.
+[[nodiscard]] double slowest_feature_rate_hz(const ModeFeatureSettings& settings);
+
+// Empty features (size 0) for a log with fewer IMU samples than one filter length, or sampled
+// too slowly for the filters (then `unavailable` says what the rate allows).
 [[nodiscard]] ModeFeatures compute_mode_features(const SensorLog& log,
                                                  const ModeFeatureSettings& settings = {});
 

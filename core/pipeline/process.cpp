@@ -334,6 +334,7 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   const ModeDetection modes = detect_motion_modes(c.calibrated, mode_settings_for(mode_platform));
   for (std::size_t i = 0; i < c.rows.size(); ++i) c.track.mode[i] = modes.mode_per_row[c.rows.log_row[i]];
   c.summary.kicks = modes.kicks.size();
+  if (!modes.features.unavailable.empty()) c.summary.warnings.push_back(c.log.source + ": " + modes.features.unavailable);
   c.stage(0.6, "position");
   if (settings.platform == Platform::diver) {
     reconstruct_diver(c, modes);
