@@ -14,8 +14,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 file(GLOB_RECURSE DIVENAV_UI_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
-add_library(divenav_ui STATIC ${DIVENAV_UI_SOURCES})
-set_target_properties(divenav_ui PROPERTIES AUTOMOC ON)
+add_library(divenav_ui STATIC ${DIVENAV_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/divenav.qrc)
+set_target_properties(divenav_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(divenav_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(divenav_ui
   PUBLIC divenav_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts

@@ -1,7 +1,13 @@
 #include "app_setup.hpp"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
+#include <QIcon>
 #include <QSurfaceFormat>
+
+// resources/divenav.qrc is compiled into the static divenav_ui library, whose unreferenced
+// objects the linker drops: Q_INIT_RESOURCE (global namespace only) keeps it.
+static void load_divenav_resources() { Q_INIT_RESOURCE(divenav); }
 
 namespace divenav::ui {
 
@@ -25,6 +31,14 @@ void set_application_identity() {
   QCoreApplication::setOrganizationName(QStringLiteral("DiveNav"));
   QCoreApplication::setApplicationName(QStringLiteral("DiveNav"));
   QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  // The desktop file's name lets Wayland compositors match the window to the menu entry.
+  QGuiApplication::setDesktopFileName(QStringLiteral("org.divenav.DiveNav"));
+  load_divenav_resources();
+  QIcon icon;
+  for (const int size_px : {16, 32, 48, 64, 128, 256}) {
+    icon.addFile(QStringLiteral(":/icons/divenav-%1.png").arg(size_px), QSize(size_px, size_px));
+  }
+  QGuiApplication::setWindowIcon(icon);
 }
 
 }  // namespace divenav::ui
