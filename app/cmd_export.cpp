@@ -1,13 +1,16 @@
-// divenav export: writes a track (from a track.csv, or from a log processed first) as csv,
-// GeoJSON, GPX or KML for maps and other tools.
+// divenav export: writes a track (from a track.csv, a log processed first, or a device's own
+// route) as csv, GeoJSON, GPX or KML for maps and other tools, or as a Subsurface / UDDF dive log.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "command_registry.hpp"
 #include "export/track_export.hpp"
+#include "formats/dive_file_reader.hpp"
+#include "formats/route_track.hpp"
+#include "formats/utc_time.hpp"
 #include "io/file_text.hpp"
-#include "io/log_reader.hpp"
+#include "io/input_error.hpp"
 #include "option_helpers.hpp"
 #include "pipeline/process.hpp"
 #include "track/track_detect.hpp"
@@ -28,12 +31,14 @@ struct ExportOptions {
 };
 
 void declare(CLI::App& app, ExportOptions& o) {
-  app.add_option("INPUT", o.input, "a track.csv, or a sensor log (processed first)")
+  app.add_option("INPUT", o.input,
+                 "a track.csv, any IMU input `process` reads (processed first), or a file with the "
+                 "device's own route (Suunto DiveRoute, Seacraft console)")
       ->required()
       ->type_name("FILE");
   app.add_option("--out", o.out, "the file to write")->required()->type_name("FILE");
   app.add_option("--format", o.format, "output format (default: from FILE's extension)")
-      ->check(CLI::IsMember({"csv", "geojson", "gpx", "kml"}));
+      ->check(CLI::IsMember({"csv", "geojson", "gpx", "kml", "ssrf", "uddf"}));
   app.add_option("--every", o.every_s,
                  "seconds between points of the geographic formats (0 = every sample)")
       ->type_name("S")
@@ -48,7 +53,8 @@ void declare(CLI::App& app, ExportOptions& o) {
   add_declination_option(app, o.declination_deg, " (when INPUT is a log)");
   app.footer(
       "GeoJSON, GPX and KML need the entry point's latitude/longitude: from the log's GPS "
-      "fix, or --origin.");
+      "fix, or --origin. KML adds the 95 % ellipses every 60 s; ssrf/uddf write the site, "
+      "entry/exit positions, depth and heading.");
 }
 
 LatLon parse_origin(const std::string& text) {
@@ -61,15 +67,32 @@ LatLon parse_origin(const std::string& text) {
   return origin;
 }
 
-// A track.csv as it is, or a log processed with the default settings (and --platform,
-// --declination when given).
-Track track_of_input(const std::filesystem::path& input, const ExportOptions& o) {
-  const std::string text = read_file_text(input);
-  if (looks_like_track_csv(text)) return parse_track_csv(text, input.string());
+// A track.csv as it is, a device's own route, or a log processed with the default settings (and
+// --platform, --declination when given); the input's clock time, when known, goes into `settings`.
+Track track_of_input(const std::filesystem::path& input, const ExportOptions& o,
+                     TrackExportSettings& export_settings) {
+  if (!std::filesystem::is_directory(input)) {
+    const std::string text = read_file_text(input);
+    if (looks_like_track_csv(text)) return parse_track_csv(text, input.string());
+  }
+  DiveFile file = read_dive_file(input);
+  if (!file.imu) {
+    const DiveRecord& dive = pick_dive(file, 1);
+    if (dive.route.empty()) {
+      throw InputError(
+          file.source, 0, 0,
+          "a " + file.format + " file without IMU rows or a route: nothing to export as a track");
+    }
+    export_settings.start_utc_s = dive.start_utc_s;
+    return route_track(dive);
+  }
   ProcessSettings settings;
   settings.platform = platform_from_string(o.platform);
   if (o.declination_deg) settings.declination_deg = *o.declination_deg;
-  return process_log(parse_sensor_log(text, input.string()), settings).track;
+  const SensorLog log = sensor_log_of(std::move(file));
+  if (const auto start = log.meta("start_utc"))
+    export_settings.start_utc_s = parse_iso8601_utc(*start);
+  return process_log(log, settings).track;
 }
 
 int run_export(const ExportOptions& o) {
@@ -78,7 +101,8 @@ int run_export(const ExportOptions& o) {
   if (const auto& word = o.format) {
     format = track_format_from_string(*word);
     if (!format)
-      throw std::invalid_argument("--format is csv, geojson, gpx or kml, not '" + *word + "'");
+      throw std::invalid_argument("--format is csv, geojson, gpx, kml, ssrf or uddf, not '" +
+                                  *word + "'");
   } else {
     format = track_format_from_path(out);
     if (!format)
@@ -88,7 +112,7 @@ int run_export(const ExportOptions& o) {
   settings.every_s = o.every_s;
   if (const auto& origin = o.origin) settings.origin = parse_origin(*origin);
   settings.name = o.name.value_or(o.input.stem().string());
-  const Track track = track_of_input(o.input, o);
+  const Track track = track_of_input(o.input, o, settings);
   export_track(out, track, *format, settings);
   std::cout << "exported a track of " << track.size() << " samples as " << to_string(*format)
             << " -> " << out.string() << "\n";
@@ -96,7 +120,8 @@ int run_export(const ExportOptions& o) {
 }
 
 const CommandRegistration kRegistration{
-    "export", make_command("write a track as csv, GeoJSON, GPX or KML", declare, run_export)};
+    "export", make_command("write a track as csv, GeoJSON, GPX, KML, Subsurface XML or UDDF",
+                           declare, run_export)};
 
 }  // namespace
 }  // namespace divenav::cli

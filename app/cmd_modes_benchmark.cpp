@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "command_registry.hpp"
-#include "modes/simulated_mode_score.hpp"
+#include "eval/simulated_mode_score.hpp"
 #include "seed_range.hpp"
 #include "sim/sensor_grade.hpp"
 

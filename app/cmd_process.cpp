@@ -1,16 +1,25 @@
 // divenav process: reconstructs the track of a log (docs/formats.md for the outputs).
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "attitude/attitude_estimation.hpp"
 #include "command_registry.hpp"
+#include "formats/dive_file_reader.hpp"
+#include "formats/source_merge.hpp"
+#include "formats/utc_time.hpp"
 #include "io/file_text.hpp"
 #include "io/log_reader.hpp"
+#include "math/rotation.hpp"
 #include "option_helpers.hpp"
 #include "pipeline/process.hpp"
+#include "plan/diver_profile.hpp"
 #include "track/heading_comparison_io.hpp"
 #include "track/track_io.hpp"
 
@@ -19,12 +28,16 @@ namespace {
 
 struct ProcessOptions {
   std::filesystem::path log;
+  std::vector<std::filesystem::path> computers;
+  std::size_t dive = 1;
+  std::vector<std::string> offsets;
   std::optional<std::string> out;
   std::string platform = "diver";
   std::string water = "sea";
   std::optional<double> surface_pressure_hpa;
   std::optional<double> declination_deg;
   std::optional<std::string> stride;
+  std::optional<std::string> diver;
   std::optional<std::string> current;
   std::vector<std::string> fixes;
   std::optional<std::string> attitude;
@@ -34,9 +47,22 @@ struct ProcessOptions {
 };
 
 void declare(CLI::App& app, ProcessOptions& o) {
-  app.add_option("LOG", o.log, "the sensor log to reconstruct (docs/formats.md)")
+  app.add_option("LOG", o.log,
+                 "the IMU log to reconstruct: DiveNav or x-io CSV, Sensor Logger or phyphox "
+                 "folder/zip (docs/formats.md)")
       ->required()
       ->type_name("FILE");
+  app.add_option("COMPUTER_FILE", o.computers,
+                 "dive computers' files of the same dive (FIT, Suunto JSON, Subsurface, UDDF): "
+                 "clock aligned by the depth curves, their depth and fixes used")
+      ->type_name("FILE");
+  app.add_option("--dive", o.dive, "which dive of a multi-dive file (1-based)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
+  add_repeated(app, "--offset", o.offsets,
+               "clock offset of a source in seconds (SOURCE = its path or file name), instead of "
+               "the depth cross-correlation; repeat for several",
+               "SOURCE=SECONDS");
   app.add_option("--out", o.out,
                  "folder for track.csv and summary.json (default: the log's folder)")
       ->type_name("DIR");
@@ -51,6 +77,11 @@ void declare(CLI::App& app, ProcessOptions& o) {
                  "distance per kick (diver) or step (foot) in metres, with its 1-sigma "
                  "(default 5 % of M)")
       ->type_name("M[,SIGMA_M]");
+  app.add_option("--diver", o.diver,
+                 "the stride from a kick calibration (`divenav calibrate-kicks`): its spread is "
+                 "the 1-sigma, 2 % at least")
+      ->type_name("DIVER.json")
+      ->excludes("--stride");
   app.add_option("--current", o.current, "water current east and north in m/s")->type_name("E,N");
   add_repeated(app, "--fix", o.fixes,
                "a position fix at T seconds (latitude, longitude in degrees, 1-sigma in metres); "
@@ -100,6 +131,12 @@ ProcessSettings settings_from(const ProcessOptions& o) {
     settings.dead_reckoning.stride_sigma_m = sigma > 0.0 ? sigma : 0.05 * value;
     settings.stride_given = true;
   }
+  if (const auto& diver = o.diver) {
+    const DiverProfile profile = load_diver_profile(*diver);
+    settings.dead_reckoning.stride_m = profile.stride_m;
+    settings.dead_reckoning.stride_sigma_m = std::max(profile.stride_sd_m, 0.02 * profile.stride_m);
+    settings.stride_given = true;
+  }
   if (const auto& current = o.current) {
     double east = 0.0;
     double north = 0.0;
@@ -123,15 +160,81 @@ ProcessSettings settings_from(const ProcessOptions& o) {
   return settings;
 }
 
+// The IMU log, and the dive computers' files after it aligned onto its clock.
+MergedLog merge_inputs(const ProcessOptions& o) {
+  SensorLog log = load_sensor_log(o.log, o.computers.empty() ? o.dive : 1);
+  std::optional<double> start;
+  if (const auto text = log.meta("start_utc")) start = parse_iso8601_utc(*text);
+  MergeSettings merge;
+  for (const std::string& offset : o.offsets) {
+    const std::size_t equals = offset.rfind('=');
+    double seconds = 0.0;
+    if (equals == std::string::npos ||
+        std::sscanf(offset.c_str() + equals + 1, "%lf", &seconds) != 1) {
+      throw std::invalid_argument("--offset needs SOURCE=SECONDS, e.g. --offset dive.fit=-12.5");
+    }
+    merge.given_offsets_s[offset.substr(0, equals)] = seconds;
+  }
+  std::vector<std::pair<DiveFile, std::size_t>> computers;
+  for (const auto& path : o.computers) computers.emplace_back(read_dive_file(path), o.dive);
+  return merge_sources(std::move(log), start, computers, merge);
+}
+
+// summary.json with each source's clock offset (docs/formats.md, "Several sources").
+std::string with_sources(const std::string& summary, const std::vector<SourceAlignment>& sources) {
+  nlohmann::json json = nlohmann::json::parse(summary);
+  json["sources"] = nlohmann::json::array();
+  for (const SourceAlignment& source : sources) {
+    nlohmann::json entry = {{"source", source.source},
+                            {"clock_offset_s", source.clock_offset_s},
+                            {"given", source.given}};
+    if (source.correlation) entry["depth_correlation"] = *source.correlation;
+    json["sources"].push_back(entry);
+  }
+  return json.dump(2) + "\n";
+}
+
+// A foot-mounted walk's loop-closure figures (docs/benchmarks-position.md): the walks start and
+// end at the same place, so the final displacement is the error.
+void print_foot_figures(const FootTrack& track) {
+  const double path = track.horizontal_path_length_m();
+  const double error = track.final_displacement_m();
+  const Eigen::Vector3d end = track.position_m.back() - track.position_m[track.first_row];
+  const Eigen::Matrix2d p = track.covariance_en_m2.back();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> ellipse(p);
+  // Squared Mahalanobis distance of the horizontal loop-closure error under the final
+  // covariance: χ²(2), below 5.99 for 95 % of honest runs.
+  const double mahalanobis2 = end.head<2>().dot(p.ldlt().solve(end.head<2>()));
+  std::printf(
+      "stance phases: %zu; first rest %.1f s, noise %s: accel %.3g m/s^2/rtHz, gyro %.3g "
+      "deg/s/rtHz\n",
+      track.stance_phases, track.noise.rest_s, track.noise.measured ? "measured" : "defaults",
+      track.noise.accel_noise_density_mps2_per_sqrt_hz,
+      rad_to_deg(track.noise.gyro_noise_density_radps_per_sqrt_hz));
+  const Eigen::Vector3d q = track.swing_noise_density_mps2_per_sqrt_hz;
+  std::printf("swing noise (%s): %.3f horizontal, %.3f vertical m/s^2/rtHz over %zu swings\n",
+              track.swing_noise_measured ? "measured" : (q.isZero() ? "off" : "given"), q.x(),
+              q.z(), track.swings);
+  std::printf("horizontal path length: %.2f m\n", path);
+  std::printf(
+      "final displacement: %.1f mm 3-D (%.3f %% of path), %.1f mm horizontal, %.1f mm vertical\n",
+      1e3 * error, 100.0 * error / path, 1e3 * end.head<2>().norm(), 1e3 * end.z());
+  std::printf(
+      "final horizontal 1-sigma ellipse: %.1f x %.1f mm; error Mahalanobis^2 %.2f (95 %% < 5.99)\n",
+      1e3 * std::sqrt(ellipse.eigenvalues()(1)), 1e3 * std::sqrt(ellipse.eigenvalues()(0)),
+      mahalanobis2);
+  std::fflush(stdout);
+}
+
 int run_process(const ProcessOptions& o) {
   const std::filesystem::path& log_path = o.log;
   const std::filesystem::path out = o.out.value_or((log_path.parent_path() / "").string());
   const ProcessSettings settings = settings_from(o);
-  const SensorLog log = read_sensor_log(log_path);
-  const ProcessResult result = process_log(log, settings);
+  const MergedLog merged = merge_inputs(o);
+  const ProcessResult result = process_log(merged.log, settings);
   std::filesystem::create_directories(out.empty() ? "." : out);
   write_track_csv(out / "track.csv", result.track);
-  write_file_text(out / "summary.json", summary_json(result.summary));
+  write_file_text(out / "summary.json", with_sources(summary_json(result.summary), merged.sources));
   if (result.headings) write_heading_comparison_csv(out / "headings.csv", *result.headings);
   if (!o.quiet) {
     std::cout << "processed " << log_path.string() << ": " << result.track.size() << " rows, "
@@ -143,6 +246,8 @@ int run_process(const ProcessOptions& o) {
               << " -> " << (out / "track.csv").string() << ", " << (out / "summary.json").string()
               << "\n";
     for (const auto& warning : result.summary.warnings) std::cout << "warning: " << warning << "\n";
+    std::cout.flush();
+    if (result.position.foot) print_foot_figures(*result.position.foot);
   }
   return 0;
 }

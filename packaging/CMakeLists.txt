@@ -12,10 +12,8 @@ install(FILES ${DIVENAV_RESOURCES}/${DIVENAV_APP_ID}.metainfo.xml
 install(FILES ${DIVENAV_RESOURCES}/divenav-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
         RENAME ${DIVENAV_APP_ID}.xml)
 install(DIRECTORY ${DIVENAV_RESOURCES}/icons/hicolor DESTINATION ${CMAKE_INSTALL_DATADIR}/icons)
-# Data the program reads at run time (the magnetic field model once it lands in resources/magnetic).
-if(EXISTS ${DIVENAV_RESOURCES}/magnetic)
-  install(DIRECTORY ${DIVENAV_RESOURCES}/magnetic DESTINATION ${CMAKE_INSTALL_DATADIR}/divenav)
-endif()
+# Data the program reads at run time: core/CMakeLists.txt installs resources/magnetic (the World
+# Magnetic Model) to ${CMAKE_INSTALL_DATADIR}/divenav/magnetic; install_test.sh checks it is packaged.
 
 # The manual page, generated from the commands' own help at every build of divenav.
 set(DIVENAV_MAN_PAGE ${CMAKE_CURRENT_BINARY_DIR}/divenav.1)

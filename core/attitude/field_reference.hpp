@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "attitude/rest_segment.hpp"
+#include "geo/earth_model.hpp"
 #include "io/sensor_log.hpp"
 
 namespace divenav {
@@ -16,7 +17,7 @@ namespace divenav {
 struct FieldReference {
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();  // mean specific force over the rest
   Eigen::Vector3d mag_body_uT = Eigen::Vector3d::Zero();  // mean field (NaN without magnetometer)
-  double gravity_mps2 = 9.81;
+  double gravity_mps2 = kStandardGravity_mps2;            // replaced by the rest's measured |a|
   double field_uT = 0.0;  // 0 when the log has no magnetometer
   double dip_deg = 0.0;   // positive when the field points below the horizon (northern hemisphere)
   [[nodiscard]] bool has_field() const { return field_uT > 0.0; }
@@ -28,6 +29,18 @@ struct FieldReference {
 // no accelerometer sample.
 [[nodiscard]] std::optional<FieldReference> field_reference(const SensorLog& log,
                                                             const RestRows& rest);
+
+// The whole log's own field: the median strength and dip over the rows where the specific force
+// is within `gravity_tolerance_mps2` of `gravity_mps2` (the dip is then measured against "up"
+// as the accelerometer sees it). A start on a steel boat or beside the car shows up against
+// it. nullopt without a magnetometer or with fewer than 100 such rows.
+struct RobustField {
+  double field_uT = 0.0;
+  double dip_deg = 0.0;
+  std::size_t rows = 0;
+};
+[[nodiscard]] std::optional<RobustField> robust_field(const SensorLog& log, double gravity_mps2,
+                                                      double gravity_tolerance_mps2 = 0.3);
 
 struct DisturbanceGateSettings {
   double field_tolerance = 0.15;      // relative |m| deviation beyond which the field is disturbed
