@@ -79,6 +79,9 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   report(progress, cancel, 0.5, "motion modes");
   r.modes = detect_motion_modes(grid.samples, mode_settings_for(settings.platform));
   r.summary.kicks = r.modes.kicks.size();
+  if (!r.modes.features.unavailable.empty()) {
+    r.summary.warnings.push_back(log.source + ": " + r.modes.features.unavailable);  // too slow a log
+  }
   report(progress, cancel, 0.6, "position");
   r.position = estimate_grid_position(grid, r.site, r.depth, r.attitude, r.modes, settings);
   take_notes(r.position.notes, r.summary);
