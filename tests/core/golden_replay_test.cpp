@@ -13,6 +13,7 @@
 #include "io/file_text.hpp"
 #include "pipeline/process.hpp"
 #include "sim/simulator.hpp"
+#include "support/simulation_settings.hpp"
 #include "support/synthetic_gait.hpp"
 #include "track/track_io.hpp"
 
@@ -76,8 +77,8 @@ void expect_same_track(const Track& reference, const Track& now) {
     if (!same) {
       ++reported;
       ADD_FAILURE() << "row " << i * kEveryRow << " (t " << now.t_s[i] << " s) differs:\n"
-                    << "east/north/up now " << now.position_enu_m[i].transpose()
-                    << " reference " << reference.position_enu_m[i].transpose() << "; heading now "
+                    << "east/north/up now " << now.position_enu_m[i].transpose() << " reference "
+                    << reference.position_enu_m[i].transpose() << "; heading now "
                     << now.heading_deg[i] << " reference " << reference.heading_deg[i]
                     << "; sigma now " << now.heading_sigma_deg[i] << " reference "
                     << reference.heading_sigma_deg[i] << "; mode now " << to_string(now.mode[i])
@@ -104,13 +105,7 @@ void replay(const std::string& name, const SensorLog& log, const ProcessSettings
 
 SensorLog simulated_log(const std::string& scenario, const std::string& grade, double duration_s,
                         double rate_hz, std::uint64_t seed) {
-  SimulationSettings settings;
-  settings.scenario.name = scenario;
-  settings.scenario.seed = seed;
-  settings.scenario.duration_s = duration_s;
-  settings.grade = grade;
-  settings.rate_hz = rate_hz;
-  return simulate(settings).log;
+  return simulate(test::simulation_settings(scenario, grade, duration_s, rate_hz, seed)).log;
 }
 
 TEST(GoldenReplay, DiverDiveWithFixes) {

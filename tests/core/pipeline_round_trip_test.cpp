@@ -8,6 +8,7 @@
 #include "pipeline/process.hpp"
 #include "sim/simulator.hpp"
 #include "sim/truth_io.hpp"
+#include "support/simulation_settings.hpp"
 
 namespace divenav {
 namespace {
@@ -20,13 +21,8 @@ struct RoundTrip {
 
 RoundTrip round_trip(const std::string& scenario, const std::string& grade, Platform platform,
                      double duration_s = 0.0, double rate_hz = 100.0, std::uint64_t seed = 1) {
-  SimulationSettings settings;
-  settings.scenario.name = scenario;
-  settings.scenario.seed = seed;
-  settings.scenario.duration_s = duration_s;
-  settings.grade = grade;
-  settings.rate_hz = rate_hz;
-  RoundTrip trip{simulate(settings), {}, {}};
+  RoundTrip trip{
+      simulate(test::simulation_settings(scenario, grade, duration_s, rate_hz, seed)), {}, {}};
   ProcessSettings process;
   process.platform = platform;
   process.declination_deg = trip.sim.settings.field.declination_deg;  // the field simulated

@@ -6,19 +6,14 @@
 
 #include "geo/earth_model.hpp"
 #include "math/rotation.hpp"
+#include "support/simulation_settings.hpp"
 
 namespace divenav {
 namespace {
 
 Simulation run(const std::string& scenario, const std::string& grade, double duration_s = 0.0,
                double rate_hz = 100.0, std::uint64_t seed = 1) {
-  SimulationSettings settings;
-  settings.scenario.name = scenario;
-  settings.scenario.seed = seed;
-  settings.scenario.duration_s = duration_s;
-  settings.grade = grade;
-  settings.rate_hz = rate_hz;
-  return simulate(settings);
+  return simulate(test::simulation_settings(scenario, grade, duration_s, rate_hz, seed));
 }
 
 TEST(Simulator, IdealStaticDeviceFeelsExactlyGravityAndEarthField) {
