@@ -234,6 +234,13 @@ struct Guard {
 FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalFix>& fixes,
                       const Model& model, State x, Covariance p, Guard& guard) {
   FilterPass pass;
+  // One allocation each: grown by doubling, the five per-epoch vectors (a 2-hour dive at 10 Hz
+  // holds 72,000 6×6 matrices in each of three) were copied and first-touched twice over.
+  pass.filtered.reserve(epochs.size());
+  pass.filtered_cov.reserve(epochs.size());
+  pass.predicted.reserve(epochs.size());
+  pass.predicted_cov.reserve(epochs.size());
+  pass.transition.reserve(epochs.size());
   std::size_t next_fix = 0;
   const double half_epoch_s = 0.5 / model.settings.epoch_rate_hz;
   for (std::size_t k = 0; k < epochs.size(); ++k) {
