@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "attitude/attitude_estimation.hpp"
@@ -64,7 +64,9 @@ void declare(CLI::App& app, ProcessOptions& o) {
                "the depth cross-correlation; repeat for several",
                "SOURCE=SECONDS");
   app.add_option("--out", o.out,
-                 "folder for track.csv and summary.json (default: the log's folder)")
+                 "folder for track.csv and summary.json (default: ./LOGNAME.divenav/ in the "
+                 "current folder, e.g. ./dive.divenav/ for dive.csv.gz; nothing is written "
+                 "next to the log)")
       ->type_name("DIR");
   add_platform_option(app, o.platform, "what carried the device");
   app.add_option("--water", o.water, "water density for depth from pressure")
@@ -226,9 +228,22 @@ void print_foot_figures(const FootTrack& track) {
   std::fflush(stdout);
 }
 
+// Without --out: a folder named after the log in the current folder. Inputs are never written
+// next to (their folder may be read-only shared data, or a recording the user keeps as it is).
+std::filesystem::path default_out_folder(const std::filesystem::path& log_path) {
+  std::filesystem::path name = log_path.lexically_normal();
+  if (!name.has_filename()) name = name.parent_path();  // a folder given as "recording/"
+  name = name.filename();
+  if (name.extension() == ".gz" || name.extension() == ".zip") name = name.stem();
+  if (name.has_extension()) name = name.stem();
+  if (name.empty() || name == "." || name == "..") name = "log";
+  return std::filesystem::path(".") / (name.string() + ".divenav");
+}
+
 int run_process(const ProcessOptions& o) {
   const std::filesystem::path& log_path = o.log;
-  const std::filesystem::path out = o.out.value_or((log_path.parent_path() / "").string());
+  const std::filesystem::path out =
+      o.out ? std::filesystem::path(*o.out) : default_out_folder(log_path);
   const ProcessSettings settings = settings_from(o);
   const MergedLog merged = merge_inputs(o);
   const ProcessResult result = process_log(merged.log, settings);

@@ -1,7 +1,10 @@
 // The command line as a user meets it: round trips through files and the errors bad files give.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "io/file_text.hpp"
 #include "support/test_paths.hpp"
@@ -40,6 +43,39 @@ TEST(Cli, SimulateThenProcessThenCompareThroughFiles) {
       0)
       << output;
   EXPECT_NE(output.find("rms_horizontal_m"), std::string::npos);
+}
+
+// Without --out the outputs go to ./LOGNAME.divenav/ in the current folder: nothing is written
+// next to the log (its folder may be read-only shared data).
+TEST(Cli, ProcessWithoutOutWritesIntoTheCurrentFolderNotNextToTheLog) {
+  const auto dir = test::scratch_dir("cli_default_out");
+  const auto input = dir / "input";
+  const auto work = dir / "work";
+  std::filesystem::create_directories(work);
+  std::string output;
+  ASSERT_EQ(
+      test::run_divenav(
+          "simulate --scenario straight --duration 60 --rate 20 --seed 2 --out " + input.string(),
+          &output),
+      0)
+      << output;
+  const auto listing = [](const std::filesystem::path& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+      names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> before = listing(input);
+  ASSERT_EQ(test::run_divenav("process " + (input / "log.csv").string(), &output,
+                              "cd '" + work.string() + "' &&"),
+            0)
+      << output;
+  EXPECT_EQ(listing(input), before) << "nothing may be written next to the log";
+  EXPECT_GT(read_track_csv(work / "log.divenav" / "track.csv").size(), 1000u);
+  EXPECT_TRUE(std::filesystem::exists(work / "log.divenav" / "summary.json"));
+  EXPECT_NE(output.find("log.divenav/track.csv"), std::string::npos) << output;
 }
 
 TEST(Cli, BadLogNamesFileLineAndColumn) {
