@@ -9,25 +9,16 @@
 #      with the simulated site's declination;
 #   3. speed: CPU ns per log row of each method (build/benchmarks/attitude_benchmark).
 # Needs a Release build (build/). Takes a few minutes on the project VM.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-DIVENAV=${DIVENAV:-build/app/divenav}
+source "$(dirname "$0")/common.sh"
 BENCHMARK=${BENCHMARK:-build/benchmarks/attitude_benchmark}
-BROAD=${BROAD:-../shared/data/broad}
+BROAD=${BROAD:-$SHARED/broad}
 OUT=${OUT:-build/attitude_figures}
 SEEDS=${SEEDS:-10}
 DURATION_S=${DURATION_S:-900}
 GRADES=${GRADES:-"ideal mems-good phone"}
 
-if [ ! -x "$DIVENAV" ]; then
-  echo "attitude_figures.sh: $DIVENAV not built (cmake --build build first)" >&2
-  exit 1
-fi
-if [ ! -d "$BROAD" ]; then
-  echo "attitude_figures.sh: $BROAD not present (a plain clone has no shared data);" \
-    "the BROAD figures need the six BROAD trials there" >&2
-  exit 1
-fi
+require_divenav
+shared_present "$BROAD" "the BROAD figures need the six BROAD trials there" || exit 1
 mkdir -p "$OUT"
 
 # --- 1. BROAD -------------------------------------------------------------------------------

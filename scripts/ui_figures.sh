@@ -8,27 +8,13 @@
 #   3. every sample at every pixel (`--no-lod`), once.
 # Needs a Release build with the UI (build/) and an X server: run under
 #   xvfb-run -a -s "-screen 0 1280x1024x24" scripts/ui_figures.sh
-set -euo pipefail
-cd "$(dirname "$0")/.."
-DIVENAV=${DIVENAV:-build/app/divenav}
+source "$(dirname "$0")/common.sh"
 OUT=${OUT:-build/ui_figures}
 RUNS=${RUNS:-5}
 SIZE=${SIZE:-1000x800}
-
-if [ ! -x "$DIVENAV" ]; then
-  echo "ui_figures.sh: $DIVENAV not built (./run.sh build first)" >&2
-  exit 1
-fi
-if [ -z "${DISPLAY:-}" ]; then
-  echo "ui_figures.sh: no X server; run it under xvfb-run -a -s \"-screen 0 1280x1024x24\"" >&2
-  exit 1
-fi
-mkdir -p "$OUT"
-if [ ! -f "$OUT/track.csv" ]; then
-  "$DIVENAV" simulate --scenario dive --seed 11 --grade phone --rate 100 --duration 7200 \
-    --out "$OUT" >/dev/null
-  "$DIVENAV" process "$OUT/log.csv" --out "$OUT" --quiet
-fi
+require_divenav
+require_display 1280x1024x24
+long_dive "$OUT"
 echo "| run | mode | track samples | vertices drawn | rendered px | mean fps | median frame ms | slowest ms |"
 echo "|---|---|---|---|---|---|---|---|"
 row() {  # run label, then the benchmark's options

@@ -10,28 +10,14 @@
 #   4. the same dive's track.csv (already processed).
 # Needs a Release build with the UI (build/) and an X server:
 #   xvfb-run -a -s "-screen 0 1600x1000x24" scripts/ui_load_figures.sh
-set -euo pipefail
-cd "$(dirname "$0")/.."
-DIVENAV=${DIVENAV:-build/app/divenav}
+source "$(dirname "$0")/common.sh"
 OUT=${OUT:-build/ui_load_figures}
 SIZE=${SIZE:-1400x900}
-
-if [ ! -x "$DIVENAV" ]; then
-  echo "ui_load_figures.sh: $DIVENAV not built (./run.sh build first)" >&2
-  exit 1
-fi
-if [ -z "${DISPLAY:-}" ]; then
-  echo "ui_load_figures.sh: no X server; run it under xvfb-run -a -s \"-screen 0 1600x1000x24\"" >&2
-  exit 1
-fi
-mkdir -p "$OUT/long"
+require_divenav
+require_display 1600x1000x24
 cache=$(mktemp -d)
 trap 'rm -rf "$cache"' EXIT
-if [ ! -f "$OUT/long/track.csv" ]; then
-  "$DIVENAV" simulate --scenario dive --seed 11 --grade phone --rate 100 --duration 7200 \
-    --out "$OUT/long" >/dev/null
-  "$DIVENAV" process "$OUT/long/log.csv" --out "$OUT/long" --quiet
-fi
+long_dive "$OUT/long"
 shot() {  # label, then divenav's arguments
   local label=$1
   shift
