@@ -1,5 +1,6 @@
 #include "pipeline/process.hpp"
 
+#include "pipeline/modes_stage.hpp"
 #include "pipeline/sample_grid.hpp"
 #include "pipeline/track_assembly.hpp"
 
@@ -77,11 +78,10 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   take_notes(r.attitude.notes, r.summary);
   r.headings = r.attitude.comparison;
   report(progress, cancel, 0.5, "motion modes");
-  r.modes = detect_motion_modes(grid.samples, mode_settings_for(settings.platform));
+  StageNotes mode_notes;
+  r.modes = detect_grid_modes(grid, settings.platform, mode_notes);
+  take_notes(mode_notes, r.summary);
   r.summary.kicks = r.modes.kicks.size();
-  if (!r.modes.features.unavailable.empty()) {
-    r.summary.warnings.push_back(log.source + ": " + r.modes.features.unavailable);  // too slow a log
-  }
   report(progress, cancel, 0.6, "position");
   r.position = estimate_grid_position(grid, r.site, r.depth, r.attitude, r.modes, settings);
   take_notes(r.position.notes, r.summary);

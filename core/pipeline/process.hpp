@@ -6,7 +6,7 @@
 //   site      (pipeline/site)                 → Site: fixes, local frame, gravity
 //   depth     (pipeline/depth_from_pressure)  → DepthEstimate
 //   attitude  (pipeline/attitude_stage)       → AttitudeStageResult: orientation, heading σ
-//   modes     (modes/mode_detector)           → ModeDetection: features, modes, kick cycles
+//   modes     (pipeline/modes_stage)          → ModeDetection: features, modes, kick cycles
 //   position  (pipeline/position_stage)       → PositionStageResult: dead reckoning, strapdown
 //                                               or foot track
 //   track     (pipeline/track_assembly)       → Track; then the summary (pipeline/dive_summary)

@@ -61,13 +61,14 @@ SampleGrid make_sample_grid(const SensorLog& log, const DeviceCalibration& calib
   SensorLog& rows = grid.samples;
   rows.source = log.source;
   rows.metadata = log.metadata;
-  grid.log_row.reserve(log.size());
+  std::vector<std::size_t> log_row;  // the log row of each grid row
+  log_row.reserve(log.size());
   rows.t_s.reserve(log.size());
   rows.accel_mps2.reserve(log.size());
   rows.gyro_radps.reserve(log.size());
   for (std::size_t i = 0; i < log.size(); ++i) {
     if (log.accel_mps2[i].hasNaN() || log.gyro_radps[i].hasNaN()) continue;
-    grid.log_row.push_back(i);
+    log_row.push_back(i);
     rows.t_s.push_back(log.t_s[i]);
     rows.accel_mps2.push_back(log.accel_mps2[i]);
     rows.gyro_radps.push_back(log.gyro_radps[i]);
@@ -76,10 +77,10 @@ SampleGrid make_sample_grid(const SensorLog& log, const DeviceCalibration& calib
     throw InputError(log.source, 0, 0,
                      "fewer than two rows with both accelerometer and gyroscope samples");
   }
-  if (log.has_mag()) rows.mag_uT = latest_mag(log, grid.log_row);
+  if (log.has_mag()) rows.mag_uT = latest_mag(log, log_row);
   constexpr double kMaxInterpolationGap_s = 5.0;
   const auto onto_grid = [&](const std::vector<double>& column) {
-    return pick(interpolate_samples(log.t_s, column, kMaxInterpolationGap_s), grid.log_row);
+    return pick(interpolate_samples(log.t_s, column, kMaxInterpolationGap_s), log_row);
   };
   if (log.has_pressure()) rows.pressure_hpa = onto_grid(log.pressure_hpa);
   if (log.has_depth()) rows.depth_m = onto_grid(log.depth_m);

@@ -19,8 +19,7 @@
 namespace divenav {
 
 struct SampleGrid {
-  std::vector<std::size_t> log_row;  // the log row of each grid row (0-based, for messages)
-  SensorLog samples;                 // one row per grid row, as described above
+  SensorLog samples;  // one row per grid row, as described above
 
   [[nodiscard]] std::size_t size() const { return samples.size(); }
 };

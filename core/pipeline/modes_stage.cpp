@@ -1,0 +1,13 @@
+#include "pipeline/modes_stage.hpp"
+
+namespace divenav {
+
+ModeDetection detect_grid_modes(const SampleGrid& grid, Platform platform, StageNotes& notes) {
+  ModeDetection modes = detect_motion_modes(grid.samples, mode_settings_for(platform));
+  if (!modes.features.unavailable.empty()) {
+    notes.warnings.push_back(grid.samples.source + ": " + modes.features.unavailable);
+  }
+  return modes;
+}
+
+}  // namespace divenav
