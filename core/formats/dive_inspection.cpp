@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "formats/route_track.hpp"
 #include "formats/utc_time.hpp"
 #include "geo/georeference.hpp"
 #include "pipeline/depth_from_pressure.hpp"
@@ -83,6 +84,17 @@ json dive_json(const DiveRecord& dive, std::size_t number) {
     out["route"]["end_to_next_gps_fix_m"] = number_or_null(route_end_to_fix_m(dive), 100);
     if (dive.declared_route_length_m)
       out["route"]["declared_length_m"] = number_or_null(*dive.declared_route_length_m);
+    // The route corrected by the fixes (position/route_drift.hpp): how far the last fix was from
+    // where the route put the diver, how many fixes were used, the learnt drift scale λ and the
+    // 95 % ellipse at the route's end.
+    const RouteTrack corrected = corrected_route_track(dive);
+    const ErrorEllipse end = ellipse_95(corrected.track.cov_en_m2.back());
+    out["route"]["correction"] = {
+        {"fixes_used", corrected.drift.fixes_used},
+        {"closure_m", number_or_null(corrected.drift.closure_m, 100)},
+        {"drift_scale", number_or_null(corrected.drift.drift_scale, 100)},
+        {"end_ellipse95_semi_major_m", number_or_null(end.semi_major_m, 100)},
+        {"notes", corrected.drift.notes}};
   }
   return out;
 }
@@ -174,8 +186,18 @@ std::string format_inspection(const json& inspection) {
     out << "\n";
     if (dive.contains("site")) out << "  site: " << dive["site"].get<std::string>() << "\n";
     if (dive.contains("route")) {
-      out << "  route: " << dive["route"]["points"] << " points, "
-          << text(dive["route"]["length_m"]) << " m\n";
+      const json& route = dive["route"];
+      out << "  route: " << route["points"] << " points, " << text(route["length_m"]) << " m";
+      const json& correction = route["correction"];
+      if (correction["fixes_used"].get<int>() > 0) {
+        out << "; corrected by " << correction["fixes_used"] << " fixes (closure "
+            << text(correction["closure_m"]) << " m, drift scale "
+            << text(correction["drift_scale"]) << ", end ellipse 95 % "
+            << text(correction["end_ellipse95_semi_major_m"]) << " m)";
+      }
+      out << "\n";
+      for (const json& note : correction["notes"])
+        out << "  note: " << note.get<std::string>() << "\n";
     }
     for (const json& fix : dive["fixes"]) {
       out << "  fix (" << fix["kind"].get<std::string>() << "): t=" << text(fix["t_s"])

@@ -1,7 +1,9 @@
 #include "formats/route_track.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "geo/georeference.hpp"
 
@@ -10,39 +12,115 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::optional<LatLon> route_origin(const DiveRecord& dive) {
-  for (const DiveFix& fix : dive.fixes) {
-    if (fix.kind == FixKind::entry) return LatLon{fix.lat_deg, fix.lon_deg};
+// Suunto logs keep routing after the diver surfaced (Ocean logs pull the route back to the start
+// then; docs/formats.md): the route ends at the last switch of DiveState to "Recovering" that no
+// "Diving" follows.
+std::optional<double> surfacing_time_s(const DiveRecord& dive) {
+  std::optional<double> surfaced;
+  for (const DiveEvent& event : dive.events) {
+    if (event.name != "DiveState") continue;
+    if (event.value == "\"Recovering\"") surfaced = event.t_s;
+    if (event.value == "\"Diving\"") surfaced.reset();
   }
-  const RoutePoint& last = dive.route.back();
-  for (const DiveFix& fix : dive.fixes) {
-    if (fix.kind != FixKind::gps || !(fix.t_s >= last.t_s)) continue;
-    // The surfacing point is at (east, north) of the route's origin: step back from the fix.
-    const Georeference at_fix(fix.lat_deg, fix.lon_deg);
-    return at_fix.to_lat_lon(-last.east_m, -last.north_m, 0.0);
+  return surfaced;
+}
+
+std::vector<RoutePoint> route_until_surfacing(const DiveRecord& dive) {
+  const std::optional<double> end = surfacing_time_s(dive);
+  std::vector<RoutePoint> route;
+  for (const RoutePoint& p : dive.route) {
+    if (!end || p.t_s <= *end || route.empty()) route.push_back(p);
   }
-  return std::nullopt;
+  return route;
+}
+
+// The geographic fixes in the frame of the first of them that is an entry fix (else the first),
+// and a scooter's re-fix jumps as fixes relative to the route's start.
+struct FixesInFrame {
+  std::optional<LatLon> frame;
+  std::vector<RouteFix> fixes;
+};
+
+FixesInFrame fixes_in_frame(const DiveRecord& dive, const std::vector<RoutePoint>& route) {
+  FixesInFrame out;
+  for (const DiveFix& fix : dive.fixes) {
+    if (fix.kind == FixKind::entry) out.frame = LatLon{fix.lat_deg, fix.lon_deg};
+  }
+  for (const DiveFix& fix : dive.fixes) {
+    if (!out.frame && fix.kind != FixKind::site) out.frame = LatLon{fix.lat_deg, fix.lon_deg};
+  }
+  if (out.frame) {
+    const Georeference georeference(out.frame->lat_deg, out.frame->lon_deg);
+    for (const DiveFix& fix : dive.fixes) {
+      if (fix.kind == FixKind::site) continue;  // a catalogue position, not where the diver was
+      // The entry fix is where the route starts, whatever clock time the file gives it.
+      const double t_s = fix.kind == FixKind::entry ? route.front().t_s : fix.t_s;
+      const Eigen::Vector3d enu = georeference.to_enu_m(fix.lat_deg, fix.lon_deg);
+      out.fixes.push_back({t_s, enu.head<2>(), true});
+    }
+    return out;
+  }
+  // Without a geographic fix the frame is the route's start, and a re-fix jump is the drift
+  // accumulated since then: true position = route + the jumps so far (seacraft_csv.hpp).
+  Eigen::Vector2d jumps_en_m = Eigen::Vector2d::Zero();
+  for (const DiveEvent& event : dive.events) {
+    double north_m = 0.0;
+    double east_m = 0.0;
+    if (event.name != "gps-refix" ||
+        std::sscanf(event.value.c_str(), "north_m=%lf east_m=%lf", &north_m, &east_m) != 2)
+      continue;
+    jumps_en_m += Eigen::Vector2d(east_m, north_m);
+    for (std::size_t i = 0; i < route.size(); ++i) {
+      if (route[i].t_s < event.t_s) continue;
+      out.fixes.push_back(
+          {event.t_s, Eigen::Vector2d(route[i].east_m, route[i].north_m) + jumps_en_m, false});
+      break;
+    }
+  }
+  return out;
 }
 
 }  // namespace
 
-Track route_track(const DiveRecord& dive) {
-  Track track;
-  if (dive.route.empty()) return track;
-  track.resize(dive.route.size());
-  for (std::size_t i = 0; i < dive.route.size(); ++i) {
-    const RoutePoint& p = dive.route[i];
+RouteTrack corrected_route_track(const DiveRecord& dive, const RouteDriftPrior& prior) {
+  RouteTrack out;
+  if (dive.route.empty()) return out;
+  const std::vector<RoutePoint> route = route_until_surfacing(dive);
+  std::vector<double> t_s(route.size());
+  std::vector<Eigen::Vector2d> route_en_m(route.size());
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    t_s[i] = route[i].t_s;
+    route_en_m[i] = {route[i].east_m, route[i].north_m};
+  }
+  const FixesInFrame in_frame = fixes_in_frame(dive, route);
+  out.drift = correct_route_drift(t_s, route_en_m, in_frame.fixes, prior);
+
+  // The frame's origin moves to the corrected start, so `origin` is the estimated entry point.
+  const Eigen::Vector2d start_en_m =
+      in_frame.frame ? out.drift.en_m.front() : Eigen::Vector2d::Zero();
+  Track& track = out.track;
+  track.resize(route.size());
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    const RoutePoint& p = route[i];
+    const Eigen::Vector2d en_m = out.drift.en_m[i] - start_en_m;
     track.t_s[i] = p.t_s;
-    track.position_enu_m[i] = {p.east_m, p.north_m, -p.depth_m};
+    track.position_enu_m[i] = {en_m.x(), en_m.y(), -p.depth_m};
     track.depth_m[i] = p.depth_m;
     track.heading_deg[i] = p.course_deg;
     track.heading_sigma_deg[i] = kNaN;
     track.speed_mps[i] = p.speed_mps;
-    track.cov_en_m2[i] = Eigen::Matrix2d::Constant(kNaN);
+    track.cov_en_m2[i] = out.drift.cov_m2[i];
     track.temp_c[i] = kNaN;
   }
-  track.origin = route_origin(dive);
-  return track;
+  if (in_frame.frame) {
+    const Georeference georeference(in_frame.frame->lat_deg, in_frame.frame->lon_deg);
+    track.origin = georeference.to_lat_lon(start_en_m.x(), start_en_m.y());
+  }
+  return out;
+}
+
+Track route_track(const DiveRecord& dive) {
+  return corrected_route_track(dive).track;
 }
 
 }  // namespace divenav

@@ -24,25 +24,26 @@ TEST(RouteTrack, PlacedAtTheEntryFix) {
   const Track track = route_track(dive);
   ASSERT_EQ(track.size(), 41u);
   ASSERT_TRUE(track.origin.has_value());
-  EXPECT_DOUBLE_EQ(track.origin->lat_deg, 10.0);
-  EXPECT_DOUBLE_EQ(track.position_enu_m[40].x(), 10.0);  // east
-  EXPECT_DOUBLE_EQ(track.position_enu_m[40].y(), 20.0);  // north
+  EXPECT_NEAR(track.origin->lat_deg, 10.0, 1e-9);
+  EXPECT_NEAR(track.position_enu_m[40].x(), 10.0, 1e-6);  // east
+  EXPECT_NEAR(track.position_enu_m[40].y(), 20.0, 1e-6);  // north
   EXPECT_DOUBLE_EQ(track.depth_m[3], 5.0);
   EXPECT_DOUBLE_EQ(track.heading_deg[3], 27.0);
-  EXPECT_TRUE(track.cov_en_m2[3].hasNaN());  // the device gives no uncertainty
+  // The entry fix's 3 m at the start, growing with the route's drift (route_drift.hpp).
+  EXPECT_NEAR(track.cov_en_m2[0].trace(), 18.0, 0.01);
+  EXPECT_GT(track.cov_en_m2[40].trace(), track.cov_en_m2[0].trace() + 1.0);
 }
 
-TEST(RouteTrack, WithoutEntryTheRouteEndMeetsTheFirstFixAfterSurfacing) {
+TEST(RouteTrack, WithoutEntryTheRouteEndMeetsTheFixAfterSurfacing) {
   DiveRecord dive = square_route();
-  dive.fixes.push_back({30.0, 9.0, 19.0, FixKind::gps});  // during the route: not the surfacing
-  dive.fixes.push_back({45.0, 10.0, 20.0, FixKind::gps});
+  dive.fixes.push_back({40.0, 10.0, 20.0, FixKind::gps});  // at the route's end
   const Track track = route_track(dive);
   ASSERT_TRUE(track.origin.has_value());
   const Georeference georeference(track.origin->lat_deg, track.origin->lon_deg);
   const LatLon end =
       georeference.to_lat_lon(track.position_enu_m[40].x(), track.position_enu_m[40].y());
-  EXPECT_NEAR(end.lat_deg, 10.0, 1e-9);
-  EXPECT_NEAR(end.lon_deg, 20.0, 1e-9);
+  EXPECT_NEAR(end.lat_deg, 10.0, 1e-8);
+  EXPECT_NEAR(end.lon_deg, 20.0, 1e-8);
   EXPECT_FALSE(route_track(square_route()).origin.has_value());  // no fix: metres only
 }
 
@@ -52,9 +53,26 @@ TEST(RouteTrack, RealSuuntoRouteEndsNearTheFirstGpsFix) {
   const Track track = route_track(dive);
   ASSERT_EQ(track.size(), 2024u);
   ASSERT_TRUE(track.origin.has_value());
-  EXPECT_NEAR(track.origin->lat_deg, 48.332115, 1e-5);  // DiveRouteOrigin
-  // The route's last point lies about 12 m north of the origin (Y = 12.36 m).
-  EXPECT_NEAR(track.position_enu_m.back().y(), 12.36, 0.01);
+  // DiveRouteOrigin, moved by the correction within the entry fix's 3 m (1e-5 deg = 1.1 m)
+  EXPECT_NEAR(track.origin->lat_deg, 48.332115, 4e-5);
+  // The route's last point lies 12.36 m north of the origin; the 16 GPS fixes taken 85-180 s
+  // after surfacing move it to within a few metres of where they put the diver.
+  const RouteTrack corrected = corrected_route_track(dive);
+  EXPECT_EQ(corrected.drift.fixes_used, 17) << corrected.drift.notes.size();  // entry + 16 GPS
+  EXPECT_LT(corrected.drift.closure_m, 30.0);
+  const Georeference at_origin(track.origin->lat_deg, track.origin->lon_deg);
+  Eigen::Vector2d fixes_mean_m = Eigen::Vector2d::Zero();
+  int fixes = 0;
+  for (const DiveFix& fix : dive.fixes) {
+    if (fix.kind != FixKind::gps) continue;
+    fixes_mean_m += at_origin.to_enu_m(fix.lat_deg, fix.lon_deg).head<2>();
+    ++fixes;
+  }
+  fixes_mean_m /= fixes;
+  EXPECT_LT((track.position_enu_m.back().head<2>() - fixes_mean_m).norm(), 10.0);
+  const ErrorEllipse end = ellipse_95(track.cov_en_m2.back());
+  EXPECT_GT(end.semi_major_m, 2.0);
+  EXPECT_LT(end.semi_major_m, 40.0);
 }
 
 }  // namespace
