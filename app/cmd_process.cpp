@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "attitude/attitude_estimation.hpp"
@@ -189,9 +189,20 @@ std::string with_sources(const std::string& summary, const std::vector<SourceAli
                             {"clock_offset_s", source.clock_offset_s},
                             {"given", source.given}};
     if (source.correlation) entry["depth_correlation"] = *source.correlation;
+    if (std::isfinite(source.depth_sigma_m)) entry["depth_sigma_1hz_m"] = source.depth_sigma_m;
     json["sources"].push_back(entry);
   }
   return json.dump(2) + "\n";
+}
+
+// Each computer's own route beside DiveNav's track: device_route.csv (device_route_2.csv ... when
+// several sources carry one), in track.csv's format on the IMU log's clock.
+void write_device_routes(const std::filesystem::path& out, const std::vector<DeviceRoute>& routes) {
+  for (std::size_t i = 0; i < routes.size(); ++i) {
+    const std::string name =
+        i == 0 ? std::string("device_route.csv") : fmt::format("device_route_{}.csv", i + 1);
+    write_track_csv(out / name, routes[i].track);
+  }
 }
 
 // A foot-mounted walk's loop-closure figures (docs/benchmarks-position.md): the walks start and
@@ -236,6 +247,7 @@ int run_process(const ProcessOptions& o) {
   write_track_csv(out / "track.csv", result.track);
   write_file_text(out / "summary.json", with_sources(summary_json(result.summary), merged.sources));
   if (result.headings) write_heading_comparison_csv(out / "headings.csv", *result.headings);
+  write_device_routes(out, merged.device_routes);
   if (!o.quiet) {
     std::cout << "processed " << log_path.string() << ": " << result.track.size() << " rows, "
               << fmt::format("{:.1f} s, {:.1f} m, max depth ", result.summary.duration_s,

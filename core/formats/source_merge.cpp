@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "formats/route_track.hpp"
 #include "io/input_error.hpp"
 #include "pipeline/depth_from_pressure.hpp"
 
@@ -119,22 +120,31 @@ SourceAlignment align(const SensorLog& imu, std::optional<double> imu_start, con
   return alignment;
 }
 
-void add_computer_data(SensorLog& log, const DiveRecord& dive, double shift_s,
-                       const std::string& source) {
-  std::vector<double> t, depth, temp;
+struct Profile {
+  std::vector<double> t_s;
+  std::vector<double> depth_m;
+  std::vector<double> temp_c;
+};
+
+Profile computer_profile(const DiveRecord& dive, double shift_s) {
+  Profile p;
   for (const DiveSample& s : dive.samples) {
-    if (!t.empty() && s.t_s <= t.back()) continue;
-    t.push_back(s.t_s + shift_s);
-    depth.push_back(s.depth_m);
-    temp.push_back(s.temp_c);
+    if (!p.t_s.empty() && s.t_s + shift_s <= p.t_s.back()) continue;
+    p.t_s.push_back(s.t_s + shift_s);
+    p.depth_m.push_back(s.depth_m);
+    p.temp_c.push_back(s.temp_c);
   }
-  log.depth_m.assign(log.size(), kNaN);
+  return p;
+}
+
+// The computer's temperature where the log has none, and its timed fixes.
+void add_computer_fixes_and_temperature(SensorLog& log, const DiveRecord& dive, const Profile& p,
+                                        double shift_s) {
   const bool has_temp =
-      std::any_of(temp.begin(), temp.end(), [](double v) { return !std::isnan(v); });
+      std::any_of(p.temp_c.begin(), p.temp_c.end(), [](double v) { return !std::isnan(v); });
   if (has_temp && !log.has_temperature()) log.temp_c.assign(log.size(), kNaN);
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    log.depth_m[i] = interpolate_at(t, depth, log.t_s[i]);
-    if (has_temp && std::isnan(log.temp_c[i])) log.temp_c[i] = interpolate_at(t, temp, log.t_s[i]);
+  for (std::size_t i = 0; has_temp && i < log.size(); ++i) {
+    if (std::isnan(log.temp_c[i])) log.temp_c[i] = interpolate_at(p.t_s, p.temp_c, log.t_s[i]);
   }
   for (const DiveFix& fix : dive.fixes) {
     if (std::isnan(fix.t_s)) continue;  // a site's catalogue position has no time
@@ -142,7 +152,12 @@ void add_computer_data(SensorLog& log, const DiveRecord& dive, double shift_s,
   }
   std::sort(log.fixes.begin(), log.fixes.end(),
             [](const SurfaceFix& a, const SurfaceFix& b) { return a.t_s < b.t_s; });
-  log.metadata["depth_source"] = source;
+}
+
+void take_depth(SensorLog& log, const Profile& p) {
+  log.depth_m.assign(log.size(), kNaN);
+  for (std::size_t i = 0; i < log.size(); ++i)
+    log.depth_m[i] = interpolate_at(p.t_s, p.depth_m, log.t_s[i]);
 }
 
 }  // namespace
@@ -180,18 +195,60 @@ DepthCorrelation correlate_depths(const std::vector<double>& reference_t_s,
   return best;
 }
 
+double depth_sigma_1hz_m(const std::vector<double>& t_s, const std::vector<double>& depth_m) {
+  std::vector<double> t;
+  std::vector<double> z;
+  drop_missing(t_s, depth_m, t, z);
+  if (z.size() < 3 || t.back() <= t.front()) return std::numeric_limits<double>::infinity();
+  double step_m = std::numeric_limits<double>::infinity();
+  std::vector<double> second_difference(z.size() - 2);
+  for (std::size_t i = 1; i < z.size(); ++i) {
+    const double d = std::abs(z[i] - z[i - 1]);
+    if (d > 1e-9) step_m = std::min(step_m, d);
+    if (i + 1 < z.size()) second_difference[i - 1] = std::abs(z[i + 1] - 2.0 * z[i] + z[i - 1]);
+  }
+  if (!std::isfinite(step_m)) step_m = 0.0;  // a constant series: no step seen
+  const auto middle = second_difference.begin() + second_difference.size() / 2;
+  std::nth_element(second_difference.begin(), middle, second_difference.end());
+  const double scatter_m = 1.4826 * *middle / std::sqrt(6.0);  // MAD → σ, then / √6
+  const double per_second = static_cast<double>(z.size() - 1) / (t.back() - t.front());
+  return std::sqrt(step_m * step_m / 12.0 + scatter_m * scatter_m / std::max(1.0, per_second));
+}
+
 MergedLog merge_sources(SensorLog imu, std::optional<double> imu_start_utc_s,
                         const std::vector<std::pair<DiveFile, std::size_t>>& computers,
                         const MergeSettings& settings) {
   MergedLog merged;
-  merged.sources.push_back({imu.source, 0.0, std::nullopt, false});
+  const bool imu_has_depth = imu.has_depth() || imu.has_pressure();
+  const double imu_sigma_m = imu_has_depth ? depth_sigma_1hz_m(imu.t_s, imu_depth(imu))
+                                           : std::numeric_limits<double>::infinity();
+  merged.sources.push_back({imu.source, 0.0, std::nullopt, false, imu_sigma_m});
+  double best_sigma_m = imu_sigma_m;
+  std::optional<Profile> best_profile;
+  merged.depth_source = imu_has_depth ? imu.source : "";
   for (const auto& [file, dive_number] : computers) {
     const DiveRecord& dive = pick_dive(file, dive_number);
     double nominal_s = 0.0;
-    const SourceAlignment alignment = align(imu, imu_start_utc_s, file, dive, settings, nominal_s);
-    add_computer_data(imu, dive, nominal_s + alignment.clock_offset_s, file.source);
+    SourceAlignment alignment = align(imu, imu_start_utc_s, file, dive, settings, nominal_s);
+    const double shift_s = nominal_s + alignment.clock_offset_s;
+    Profile profile = computer_profile(dive, shift_s);
+    add_computer_fixes_and_temperature(imu, dive, profile, shift_s);
+    alignment.depth_sigma_m = depth_sigma_1hz_m(profile.t_s, profile.depth_m);
+    if (!dive.route.empty()) {
+      DeviceRoute route{file.source, route_track(dive)};
+      for (double& t : route.track.t_s) t += shift_s;
+      merged.device_routes.push_back(std::move(route));
+    }
+    // Ties go to the later source: a dive computer made for depth after the IMU log.
+    if (alignment.depth_sigma_m <= best_sigma_m) {
+      best_sigma_m = alignment.depth_sigma_m;
+      best_profile = std::move(profile);
+      merged.depth_source = file.source;
+    }
     merged.sources.push_back(alignment);
   }
+  if (best_profile) take_depth(imu, *best_profile);
+  if (!merged.depth_source.empty()) imu.metadata["depth_source"] = merged.depth_source;
   merged.log = std::move(imu);
   return merged;
 }

@@ -3,8 +3,10 @@
 // computer's file disagree on the clock. The offset is found by cross-correlating the depth
 // curves — the phone's pressure depth (or its depth column) against the computer's depth — on
 // a 1 s grid, refined by a parabola through the peak; `--offset SOURCE=SECONDS` overrides it,
-// and curves that do not match (wrong dive) are refused. The merged log takes the depth (and
-// temperature) from the dive computer, which is made for it, and adds its timed fixes.
+// and curves that do not match (wrong dive) are refused. The merged log takes the depth from the
+// source that resolves it best (`depth_sigma_1hz_m`), the temperature from the computer when the
+// log has none, and the timed fixes of every source.
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -12,6 +14,7 @@
 
 #include "formats/dive_file.hpp"
 #include "io/sensor_log.hpp"
+#include "track/track.hpp"
 
 namespace divenav {
 
@@ -29,7 +32,15 @@ struct SourceAlignment {
   double clock_offset_s = 0.0;
   std::optional<double> correlation;  // of the depth curves at that offset; none when given
   bool given = false;
+  double depth_sigma_m = std::numeric_limits<double>::quiet_NaN();  // depth_sigma_1hz_m
 };
+
+// How well a depth series resolves a dive, as a 1σ at 1 Hz (m): its quantisation step q
+// (q²/12) and its sample-to-sample scatter (robust, from second differences: white noise σ gives
+// 6σ²; at a coarse rate they measure the motion linear interpolation misses), averaged over the
+// samples one second holds. NaN samples are skipped; infinity with fewer than 3 samples.
+[[nodiscard]] double depth_sigma_1hz_m(const std::vector<double>& t_s,
+                                       const std::vector<double>& depth_m);
 
 struct DepthCorrelation {
   double lag_s = 0.0;
@@ -45,9 +56,18 @@ struct DepthCorrelation {
                                                 double nominal_lag_s, double max_lag_s,
                                                 const MergeSettings& settings);
 
+// A source's own route (a Suunto DiveRoute, a scooter console) on the IMU log's clock, corrected
+// by its fixes (formats/route_track.hpp), to be shown beside DiveNav's reconstruction.
+struct DeviceRoute {
+  std::string source;
+  Track track;
+};
+
 struct MergedLog {
   SensorLog log;
+  std::vector<DeviceRoute> device_routes;
   std::vector<SourceAlignment> sources;  // the IMU log first (offset 0)
+  std::string depth_source;              // the source whose depth the log now carries
 };
 
 // `imu_start_utc_s`: the IMU log's clock at t = 0, when known. Throws InputError naming the

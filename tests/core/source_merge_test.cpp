@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "formats/source_merge.hpp"
 #include "io/input_error.hpp"
@@ -21,15 +22,19 @@ double true_depth(double t_dive_s) {
   return envelope * (14.0 + 4.0 * std::sin(t_dive_s / 97.0) + 2.0 * std::sin(t_dive_s / 23.0));
 }
 
-SensorLog phone_log() {
+// 10 Hz rows, barometer every row, its depth scattered by `noise_m` (1σ, white).
+SensorLog phone_log(double noise_m = 0.0) {
   SensorLog log;
   log.source = "phone.csv";
-  for (int i = 0; i < 10 * 1700; ++i) {  // 10 Hz rows, barometer every row
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, noise_m);
+  for (int i = 0; i < 10 * 1700; ++i) {
     const double t = i * 0.1;
     log.t_s.push_back(t);
     log.accel_mps2.emplace_back(0.0, 0.0, 9.81);
     log.gyro_radps.emplace_back(0.0, 0.0, 0.0);
-    log.pressure_hpa.push_back(1013.25 + kHpaPerMetre * true_depth(t - kDiveStartInLogS));
+    const double depth_m = true_depth(t - kDiveStartInLogS) + (noise_m > 0.0 ? noise(rng) : 0.0);
+    log.pressure_hpa.push_back(1013.25 + kHpaPerMetre * depth_m);
   }
   return log;
 }
@@ -55,11 +60,14 @@ DiveFile computer_file(double clock_error_s, double phone_start_utc_s, bool same
 
 TEST(SourceMerge, ClockOffsetFromTheDepthCurves) {
   const double phone_start = 1.7e9;
+  // A poor barometer (1 m scatter per 10 Hz sample): the computer's depth is the better one.
   const MergedLog merged =
-      merge_sources(phone_log(), phone_start, {{computer_file(37.4, phone_start), 1}});
+      merge_sources(phone_log(1.0), phone_start, {{computer_file(37.4, phone_start), 1}});
+  EXPECT_EQ(merged.depth_source, "computer.fit");
+  EXPECT_EQ(merged.log.meta("depth_source").value_or(""), "computer.fit");
   ASSERT_EQ(merged.sources.size(), 2u);
   EXPECT_NEAR(merged.sources[1].clock_offset_s, 37.4, 0.5);
-  EXPECT_GT(*merged.sources[1].correlation, 0.99);
+  EXPECT_GT(*merged.sources[1].correlation, 0.95);  // the barometer's scatter lowers it
   // The computer's depth now on the phone's rows, at the right time.
   const std::size_t row = static_cast<std::size_t>((kDiveStartInLogS + 600.0) * 10.0);
   EXPECT_NEAR(merged.log.depth_m[row], true_depth(600.0), 0.3);
@@ -68,6 +76,52 @@ TEST(SourceMerge, ClockOffsetFromTheDepthCurves) {
   ASSERT_EQ(merged.log.fixes.size(), 2u);
   EXPECT_NEAR(merged.log.fixes[0].t_s, kDiveStartInLogS, 0.5);
   EXPECT_NEAR(merged.log.fixes[1].t_s, kDiveStartInLogS + 1200.0, 0.5);
+}
+
+// The depth comes from the source that resolves it best at 1 Hz, whichever it is.
+TEST(SourceMerge, DepthFromTheBetterSource) {
+  const MergedLog clean = merge_sources(phone_log(), 1.7e9, {{computer_file(37.4, 1.7e9), 1}});
+  EXPECT_EQ(clean.depth_source, "phone.csv");  // 10 Hz of exact pressure beats 10 s samples
+  EXPECT_TRUE(clean.log.depth_m.empty());      // the phone's own pressure depth stays
+  EXPECT_LT(clean.sources[0].depth_sigma_m, clean.sources[1].depth_sigma_m);
+  ASSERT_EQ(clean.log.fixes.size(), 2u);  // the computer's fixes are taken all the same
+  const MergedLog noisy = merge_sources(phone_log(1.0), 1.7e9, {{computer_file(37.4, 1.7e9), 1}});
+  EXPECT_GT(noisy.sources[0].depth_sigma_m, noisy.sources[1].depth_sigma_m);
+}
+
+// White noise σ alone (fine quantisation, 100 Hz): σ/√100 at 1 Hz; a 0.1 m quantised 1 Hz
+// computer at rest: 0.1/√12.
+TEST(SourceMerge, DepthSigmaOfKnownSeries) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.2);
+  std::vector<double> t, z;
+  for (int i = 0; i < 20000; ++i) {
+    t.push_back(0.01 * i);
+    z.push_back(10.0 + noise(rng));
+  }
+  EXPECT_NEAR(depth_sigma_1hz_m(t, z), 0.02, 0.002);
+  std::vector<double> t1, z1;
+  for (int i = 0; i < 600; ++i) {
+    t1.push_back(i);
+    z1.push_back(i % 2 == 0 ? 10.0 : 10.1);  // quantised, toggling by one step
+  }
+  EXPECT_GT(depth_sigma_1hz_m(t1, z1), 0.1 / std::sqrt(12.0) - 1e-9);
+  EXPECT_EQ(depth_sigma_1hz_m({0.0, 1.0}, {1.0, 2.0}), std::numeric_limits<double>::infinity());
+}
+
+// A computer that logs its own route: the route comes along, on the phone's clock, placed at
+// the computer's entry fix.
+TEST(SourceMerge, TheComputersOwnRouteComesOnThePhonesClock) {
+  DiveFile computer = computer_file(37.4, 1.7e9);
+  for (int k = 0; k <= 1200; ++k)
+    computer.dives[0].route.push_back({1.0 * k, 0.2 * k, 0.0, 5.0, 0.0, 0.2});
+  const MergedLog merged = merge_sources(phone_log(), 1.7e9, {{computer, 1}});
+  ASSERT_EQ(merged.device_routes.size(), 1u);
+  const Track& route = merged.device_routes[0].track;
+  EXPECT_EQ(merged.device_routes[0].source, "computer.fit");
+  EXPECT_NEAR(route.t_s.front(), kDiveStartInLogS, 0.5);
+  ASSERT_TRUE(route.origin.has_value());
+  EXPECT_NEAR(route.origin->lat_deg, 43.0, 1e-4);
 }
 
 TEST(SourceMerge, UnknownClocksAreSearchedOverTheWholeRecording) {
