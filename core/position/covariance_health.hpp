@@ -2,8 +2,9 @@
 // Keeps a filter's covariance a covariance (issue 15, "never wrong silently"): symmetric, finite
 // and positive semi-definite. Rounding in long Kalman and Rauch–Tung–Striebel recursions can
 // leave a small negative eigenvalue, which then grows without bound; a NaN or an infinity in the
-// input would spread through every later estimate. The check is a pivoted LDLᵀ (cheap, every
-// epoch); only a failing matrix is taken apart into eigenvalues and rebuilt with a floor.
+// input would spread through every later estimate. The check is a Cholesky factorisation, then
+// for a matrix that has none a pivoted LDLᵀ (cheap, every epoch); only a failing matrix is taken
+// apart into eigenvalues and rebuilt with a floor.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -39,6 +40,9 @@ template <int N>
   constexpr double kPivotTolerance = 1e-12;
   if (!p.allFinite()) return CovarianceState::not_finite;
   p = 0.5 * (p + p.transpose()).eval();
+  // A Cholesky factor exists only for a positive definite matrix, whose LDLᵀ pivots are all
+  // positive: the common case is settled by the cheaper, unpivoted factorisation.
+  if (Eigen::LLT<Matrix>(p).info() == Eigen::Success) return CovarianceState::healthy;
   const double scale = std::max(p.diagonal().cwiseAbs().sum(), std::numeric_limits<double>::min());
   const Eigen::LDLT<Matrix> ldlt(p);
   if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() >= -kPivotTolerance * scale) {
