@@ -5,10 +5,13 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <stdexcept>
 
 #include "command_registry.hpp"
 #include "eval/simulated_mode_score.hpp"
 #include "seed_range.hpp"
+#include "sim/field_conditions.hpp"
 #include "sim/sensor_grade.hpp"
 
 namespace divenav::cli {
@@ -17,6 +20,7 @@ namespace {
 struct ModesBenchmarkOptions {
   std::string scenario = "dive";
   std::string grade = "mems-good";
+  std::optional<std::string> family;
   std::string seeds = "101-120";
   double duration_s = 0.0;
   double rate_hz = 100.0;
@@ -28,6 +32,10 @@ void declare(CLI::App& app, ModesBenchmarkOptions& o) {
       ->check(CLI::IsMember({"dive", "straight", "corridor"}));
   app.add_option("--grade", o.grade, "simulated sensor grade")
       ->check(CLI::IsMember(sensor_grade_names()));
+  app.add_option("--family", o.family,
+                 "dive model family (docs/simulator.md): field conditions or the other motion "
+                 "model, drawn per seed")
+      ->check(CLI::IsMember(model_family_names()));
   app.add_option("--seeds", o.seeds, "simulation seeds, FIRST-LAST or one seed")
       ->type_name("FIRST-LAST");
   app.add_option("--duration", o.duration_s, "simulated seconds (0 = the scenario's own)")
@@ -49,6 +57,13 @@ int run_modes_benchmark(const ModesBenchmarkOptions& o) {
   ModeScore total;
   for (std::uint64_t seed = seeds.first; seed <= seeds.last; ++seed) {
     settings.scenario.seed = seed;
+    if (const auto& name = o.family) {
+      if (o.scenario != "dive")
+        throw std::invalid_argument("--family applies to the dive scenario only");
+      const ModelFamily family = draw_model_family(*name, seed, o.duration_s);
+      settings.scenario.field = family.conditions;
+      settings.scenario.current_en_mps = family.start_current_en_mps;
+    }
     const ModeScore score = score_simulated_modes(settings);
     if (o.verbose) {
       std::printf("seed %llu: accuracy %.2f%%, kicks %ld of %ld\n",
@@ -57,9 +72,9 @@ int run_modes_benchmark(const ModesBenchmarkOptions& o) {
     }
     total.add(score);
   }
-  std::cout << settings.scenario.name << ", grade " << settings.grade << ", seeds " << seeds.first
-            << "-" << seeds.last << fmt::format(", {:g} Hz\n\n", settings.rate_hz)
-            << format_mode_score(total);
+  std::cout << settings.scenario.name << (o.family ? ", family " + *o.family : std::string())
+            << ", grade " << settings.grade << ", seeds " << seeds.first << "-" << seeds.last
+            << fmt::format(", {:g} Hz\n\n", settings.rate_hz) << format_mode_score(total);
   return 0;
 }
 

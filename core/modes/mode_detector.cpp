@@ -69,6 +69,29 @@ void refine_kick_edges(const ModeFeatures& f, const ModeSettings& s,
   }
 }
 
+// A swimmer's kicks come in bursts with short glides between them (the frog-kick technique):
+// inside a kick run, frames whose activity falls below `kick_pause_fraction` of the local kicking
+// level (the 80th percentile over `kick_edge_window_s`, centred, so the level holds whatever the
+// share of pauses) are pauses, not kicks. The zero-phase band-pass blurs an edge symmetrically,
+// so a pause's edges sit where the activity crosses about half the level.
+void split_kick_runs_at_pauses(const ModeFeatures& f, const ModeSettings& s,
+                               std::vector<MotionMode>& labels) {
+  const auto half = static_cast<std::size_t>(0.5 * s.kick_edge_window_s * f.rate_hz);
+  std::vector<double> window;
+  for (const Run& run : runs_of(labels)) {
+    if (run.mode != MotionMode::kick) continue;
+    for (std::size_t i = run.first; i < run.end; ++i) {
+      const std::size_t lo = i >= run.first + half ? i - half : run.first;
+      const std::size_t hi = std::min(run.end, i + half + 1);
+      window.assign(f.accel_activity_mps2.begin() + static_cast<std::ptrdiff_t>(lo),
+                    f.accel_activity_mps2.begin() + static_cast<std::ptrdiff_t>(hi));
+      const auto at = window.begin() + static_cast<std::ptrdiff_t>(0.8 * (window.size() - 1));
+      std::nth_element(window.begin(), at, window.end());
+      if (f.accel_activity_mps2[i] < s.kick_pause_fraction * *at) labels[i] = MotionMode::rest;
+    }
+  }
+}
+
 // A diver coasts after kicking, slowed by drag (time constant ~4 s); one who stops brakes
 // within about a second. A few seconds into the quiet stretch the forward deceleration tells
 // them apart: still above `glide_decel_mps2` while coasting, near zero once stopped. A short
@@ -242,6 +265,7 @@ ModeDetection detect_motion_modes(const SensorLog& log, const ModeSettings& sett
   } else {
     labels = first_labels(f, settings);
     refine_kick_edges(f, settings, labels);
+    if (settings.platform == Platform::diver) split_kick_runs_at_pauses(f, settings, labels);
     hold_over_transients(f, labels);
     if (settings.platform == Platform::diver) diver_glides(f, settings, labels);
     enforce_minimum_durations(f, settings, labels);

@@ -4,7 +4,9 @@
 //  - unknown: the gravity direction swings by more than `unknown_tilt_deg` within 10 s — the
 //    device is being re-oriented (the surface figure-eight, a turn on the spot), not propelled;
 //  - kick: band-limited (0.5–4 Hz) activity above `kick_on_mps2`, kept until it falls below
-//    `kick_off_mps2` (hysteresis): fin kicks, pushes of a board, steps;
+//    `kick_off_mps2` (hysteresis): fin kicks, pushes of a board, steps; inside a diver's kick
+//    run, frames below `kick_pause_fraction` of the local kicking level are pauses (kicks in
+//    bursts with short glides between them);
 //  - glide: no propulsion but still moving: a rolling board vibrates (above 5 Hz); a diver
 //    coasts after kicking while the water's drag slows the body (`glide_*` settings);
 //  - rest: none of these.
@@ -36,8 +38,9 @@ struct ModeSettings {
   double push_on_mps2 = 0.25;
   double vibration_on_mps2 = 0.03;
   double turn_on_radps = 0.3;
-  double kick_edge_fraction = 0.75;  // kick runs end where activity crosses this x their level
-  double kick_edge_window_s = 8.0;   // the level: median activity this far inside the run edge
+  double kick_edge_fraction = 0.75;   // kick runs end where activity crosses this x their level
+  double kick_edge_window_s = 8.0;    // the level: median activity this far inside the run edge
+  double kick_pause_fraction = 0.65;  // a pause inside a kick run: activity below this x level
   // Diver glide (see mode_detector.cpp): the mean forward deceleration `glide_probe_s` ± 1 s
   // into a quiet stretch after kicking decides coast (above `glide_decel_mps2`) or stop; a coast
   // then lasts until the deceleration stays below `glide_end_decel_mps2` for `glide_settle_s`,
@@ -49,7 +52,7 @@ struct ModeSettings {
   double max_glide_s = 15.0;
   double min_kick_s = 2.0;  // shortest runs kept; shorter ones join their neighbours
   double min_rest_s = 3.0;
-  double min_glide_s = 2.0;
+  double min_glide_s = 1.5;
   double min_unknown_s = 5.0;
   KickCycleSettings cycles;
 };

@@ -94,6 +94,48 @@ void vary_legs(std::vector<DiveSegment>& segments, const FieldConditions& field,
   }
 }
 
+// The kick-glide family's diver swims each leg as bursts of 3-6 kicks, each followed by a glide
+// of 2-5 s, in the leg's time; its surface rests last longer. A separate random stream, so the
+// plan (headings, depths, leg lengths) stays the standard family's.
+void swim_in_bursts(std::vector<DiveSegment>& segments, const FieldConditions& field,
+                    std::uint64_t seed) {
+  if (!field.burst_technique) return;
+  std::mt19937_64 random(seed ^ 0xb125ULL);
+  const auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(random);
+  };
+  std::vector<DiveSegment> out;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    DiveSegment segment = segments[i];
+    const bool surface_rest = segment.mode == MotionMode::rest && segment.depth_m == 0.0 &&
+                              !segment.still &&
+                              (i + 1 == segments.size() || (i > 0 && segments[i - 1].figure_eight));
+    if (surface_rest) segment.duration_s += field.extra_surface_rest_s;
+    // Swim legs only: the descent, the ascent and the surface swim keep their steady kicking.
+    const bool leg = segment.mode == MotionMode::kick && segment.depth_m >= 8.0 && i > 0 &&
+                     segments[i - 1].depth_m >= 8.0;
+    if (!leg) {
+      out.push_back(segment);
+      continue;
+    }
+    double left_s = segment.duration_s;
+    while (left_s > 0.0) {
+      DiveSegment burst = segment;
+      burst.duration_s = std::min(left_s, std::round(uniform(3.0, 6.0)) / segment.cadence_hz);
+      out.push_back(burst);
+      left_s -= burst.duration_s;
+      if (left_s <= 0.0) break;
+      DiveSegment glide = segment;
+      glide.mode = MotionMode::glide;
+      glide.cadence_hz = 0.0;
+      glide.duration_s = std::min(left_s, uniform(2.0, 5.0));
+      out.push_back(glide);
+      left_s -= glide.duration_s;
+    }
+  }
+  segments = std::move(out);
+}
+
 }  // namespace
 
 Scenario make_dive_scenario(const ScenarioSettings& settings) {
@@ -123,6 +165,7 @@ Scenario make_dive_scenario(const ScenarioSettings& settings) {
   body.stride_m = plan.uniform(0.7, 1.0);
   scenario.stride_m = body.stride_m;
   vary_legs(plan.segments, settings.field, settings.seed);
+  swim_in_bursts(plan.segments, settings.field, settings.seed);
   DiverMotion diver(scenario.path, body, scenario.current_enu_mps, settings.seed ^ 0x5eedULL,
                     settings.field, plan.total_s());
   diver.set_heading_deg(plan.heading_deg);

@@ -150,6 +150,13 @@ Eigen::Quaterniond DiverMotion::attitude(const DiveSegment& segment, double segm
                  1.5 * awake * std::sin(kTwoPi * 0.2 * t_s_ + 1.0);
   double roll = body_.roll_amplitude_deg * e * std::sin(kick_phase_rad_ + 1.0) +
                 1.0 * awake * std::sin(kTwoPi * 0.07 * t_s_);
+  if (field_.swell_tilt_deg > 0.0 && depth_m_ < 1.0) {
+    // Swell rocks a diver floating at the surface (kick-glide family): pitch and roll at the
+    // wave frequency, out of phase, fading within the first metre.
+    const double rock = field_.swell_tilt_deg * awake * (1.0 - depth_m_);
+    pitch += rock * std::sin(kTwoPi * field_.swell_hz * t_s_);
+    roll += 0.8 * rock * std::sin(kTwoPi * 1.27 * field_.swell_hz * t_s_ + 0.5);
+  }
   if (segment.figure_eight) {
     // The calibration rotation: yaw full turns while pitch and roll trace a figure eight.
     const double ramp = std::clamp(

@@ -62,6 +62,14 @@ void draw_drag_motion(FieldConditions& c) {
   c.cadence_wander = 0.08;
 }
 
+// Frog-kick bursts and a rocking surface (docs/simulator.md).
+void draw_kick_glide(Draw& d, FieldConditions& c) {
+  c.burst_technique = true;
+  c.swell_tilt_deg = d.uniform(6.0, 14.0);
+  c.swell_hz = d.uniform(0.1, 0.2);
+  c.extra_surface_rest_s = d.uniform(30.0, 90.0);
+}
+
 }  // namespace
 
 Eigen::Vector3d MagneticAnomaly::field_enu_uT(double t_s) const {
@@ -78,7 +86,8 @@ bool FieldConditions::removes(double t_s) const {
 }
 
 std::vector<std::string> model_family_names() {
-  return {"standard", "askew", "varying", "gaps", "anomaly", "field", "drag", "drag-field"};
+  return {"standard", "askew", "varying",    "gaps",      "anomaly",
+          "field",    "drag",  "drag-field", "kick-glide"};
 }
 
 std::string model_family_list() {
@@ -99,8 +108,9 @@ ModelFamily draw_model_family(const std::string& name, std::uint64_t seed, doubl
   if (field || name == "varying") draw_varying(d, c, family);
   if (field || name == "gaps") draw_gaps(d, c, duration);
   if (field || name == "anomaly") draw_anomaly(d, c, duration);
+  if (name == "kick-glide") draw_kick_glide(d, c);
   const bool known = name == "standard" || name == "drag" || name == "askew" || name == "varying" ||
-                     name == "gaps" || name == "anomaly" || field;
+                     name == "gaps" || name == "anomaly" || name == "kick-glide" || field;
   if (!known)
     throw std::invalid_argument("unknown model family '" + name +
                                 "' (known: " + model_family_list() + ")");

@@ -43,12 +43,19 @@ struct FieldConditions {
   MotionFamily motion = MotionFamily::standard;
   double leg_stride_spread = 0.0;  // drag family: 1σ of a leg's stride factor
   double cadence_wander = 0.0;     // drag family: within-leg cadence wander, fraction
+  // kick-glide family: legs swum as bursts of a few kicks, each followed by a short glide (the
+  // frog-kick technique), and surface rests that the swell rocks and that last longer.
+  bool burst_technique = false;
+  double swell_tilt_deg = 0.0;  // amplitude of the swell's pitch and roll at the surface
+  double swell_hz = 0.0;
+  double extra_surface_rest_s = 0.0;  // added to the rests after the calibration and at the end
 
   [[nodiscard]] bool removes(double t_s) const;  // inside a dropout
 };
 
 // "standard", "askew", "varying", "gaps", "anomaly", "field" (all field conditions at once),
-// "drag" (the other motion model), "drag-field" (the other motion model in field conditions).
+// "drag" (the other motion model), "drag-field" (the other motion model in field conditions),
+// "kick-glide" (another swimming technique, swell at the surface).
 [[nodiscard]] std::vector<std::string> model_family_names();
 [[nodiscard]] std::string model_family_list();  // the names above, comma separated
 

@@ -8,6 +8,8 @@
 #include "eval/mode_evaluation.hpp"
 #include "eval/simulated_mode_score.hpp"
 #include "math/rotation.hpp"
+#include "sim/field_conditions.hpp"
+#include "support/simulation_settings.hpp"
 #include "support/synthetic_imu.hpp"
 
 namespace divenav {
@@ -110,6 +112,19 @@ TEST(ModeDetector, SimulatedDive) {
   EXPECT_LT(score.kick_count_error(), 0.03);
   EXPECT_GT(score.recall(MotionMode::unknown), 0.9);  // the surface figure-eight
   EXPECT_GT(score.recall(MotionMode::rest), 0.9);
+}
+
+// Another technique, held out of the detector's first design: kicks in bursts of 3-6 with 2-5 s
+// glides between them. Before the pauses inside kick runs were looked for, half of these glides
+// read as kicks (docs/benchmarks.md, "Motion modes").
+TEST(ModeDetector, KickAndGlideBursts) {
+  SimulationSettings settings = test::simulation_settings("dive", "phone", 600.0, 100.0, 207);
+  const ModelFamily family = draw_model_family("kick-glide", 207, 600.0);
+  settings.scenario.field = family.conditions;
+  const ModeScore score = score_simulated_modes(settings);
+  EXPECT_GT(score.accuracy(), 0.86);
+  EXPECT_GT(score.recall(MotionMode::glide), 0.65);
+  EXPECT_LT(score.kick_count_error(), 0.08);
 }
 
 TEST(ModeDetector, SimulatedBoardRides) {
