@@ -1,10 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- AppStream metainfo (https://www.freedesktop.org/software/appstream/docs/); validated by the
-     CTest `appstream-validate`. The screenshot is the window on the demo dive, rendered by
-     scripts/screenshot.sh; its URL is where the project's site serves that file. -->
+     CTest `appstream-validate`.
+     project_license: the repository has no LICENSE file, so the code is all rights reserved
+     (SPDX LicenseRef-proprietary) until the founders choose a licence; change both together.
+     No <url> and no <screenshots>: the project has no public site yet, and AppStream wants a
+     screenshot as a URL (the window's screenshot option makes docs/screenshots/*.png); a
+     made-up address would be a broken link in every software centre. -->
 <component type="desktop-application">
   <id>org.divenav.DiveNav</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>LicenseRef-proprietary</project_license>
   <name>DiveNav</name>
   <summary>Reconstruct a diver's 3-D track from an inertial log</summary>
   <description>
@@ -23,13 +28,6 @@
     </ul>
   </description>
   <launchable type="desktop-id">org.divenav.DiveNav.desktop</launchable>
-  <url type="homepage">https://divenav.org/</url>
-  <screenshots>
-    <screenshot type="default">
-      <caption>The demo dive: 3-D track with error ellipses and the depth chart</caption>
-      <image>https://divenav.org/screenshots/window.png</image>
-    </screenshot>
-  </screenshots>
   <provides>
     <binary>divenav</binary>
     <mediatype>application/x-divenav-log</mediatype>

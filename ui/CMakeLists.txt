@@ -17,6 +17,8 @@ file(GLOB_RECURSE DIVENAV_UI_SOURCES CONFIGURE_DEPENDS
 add_library(divenav_ui STATIC ${DIVENAV_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/divenav.qrc)
 set_target_properties(divenav_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(divenav_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The window's QCoreApplication::applicationVersion, from project(VERSION) like `divenav --version`.
+target_compile_definitions(divenav_ui PRIVATE DIVENAV_PROJECT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(divenav_ui
   PUBLIC divenav_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
          Qt6::Concurrent

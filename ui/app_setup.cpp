@@ -7,7 +7,9 @@
 
 // resources/divenav.qrc is compiled into the static divenav_ui library, whose unreferenced
 // objects the linker drops: Q_INIT_RESOURCE (global namespace only) keeps it.
-static void load_divenav_resources() { Q_INIT_RESOURCE(divenav); }
+static void load_divenav_resources() {
+  Q_INIT_RESOURCE(divenav);
+}
 
 namespace divenav::ui {
 
@@ -30,7 +32,8 @@ void set_default_surface_format() {
 void set_application_identity() {
   QCoreApplication::setOrganizationName(QStringLiteral("DiveNav"));
   QCoreApplication::setApplicationName(QStringLiteral("DiveNav"));
-  QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  // CMake's project(VERSION), as `divenav --version` prints it (ui/CMakeLists.txt passes it in).
+  QCoreApplication::setApplicationVersion(QStringLiteral(DIVENAV_PROJECT_VERSION));
   // The desktop file's name lets Wayland compositors match the window to the menu entry.
   QGuiApplication::setDesktopFileName(QStringLiteral("org.divenav.DiveNav"));
   load_divenav_resources();

@@ -2,8 +2,10 @@
 // test main calls): every size the package installs to hicolor must be in it.
 #include <gtest/gtest.h>
 
+#include <QCoreApplication>
 #include <QGuiApplication>
 #include <QIcon>
+#include <QProcess>
 
 TEST(AppIcon, TheApplicationIconHasEveryInstalledSize) {
   const QIcon icon = QGuiApplication::windowIcon();
@@ -13,4 +15,16 @@ TEST(AppIcon, TheApplicationIconHasEveryInstalledSize) {
     EXPECT_TRUE(sizes.contains(QSize(size_px, size_px))) << size_px << " px missing";
   }
   EXPECT_EQ(icon.pixmap(QSize(48, 48)).size(), QSize(48, 48));
+}
+
+// The window reports the same version as `divenav --version` ("divenav 0.1.0 (git ...)"): both
+// come from project(VERSION), so a release bump cannot leave one of them behind.
+TEST(AppIdentity, TheApplicationVersionIsTheOneTheCommandLinePrints) {
+  QProcess divenav;
+  divenav.start(QStringLiteral(DIVENAV_EXECUTABLE), {QStringLiteral("--version")});
+  ASSERT_TRUE(divenav.waitForFinished(30000)) << "divenav --version did not finish";
+  const QString line = QString::fromUtf8(divenav.readAllStandardOutput()).trimmed();
+  const QStringList words = line.split(QLatin1Char(' '));
+  ASSERT_GE(words.size(), 2) << line.toStdString();
+  EXPECT_EQ(words.at(1).toStdString(), QCoreApplication::applicationVersion().toStdString());
 }
