@@ -1,5 +1,7 @@
 #include "formats/dive_file_reader.hpp"
 
+#include <stdexcept>
+
 #include "formats/fit_dive.hpp"
 #include "formats/phyphox.hpp"
 #include "formats/seacraft_csv.hpp"
@@ -51,20 +53,81 @@ bool looks_like_csv_log(std::string_view head) {
          first.find('{') == std::string_view::npos;
 }
 
+enum class TextFormat { fit, suunto_json, subsurface_xml, uddf, seacraft_csv, csv_log };
+
+// The single-file formats, tried in this order (a FIT header is binary; the CSV log is the
+// loosest test, so it comes last).
+std::optional<TextFormat> text_format_of(std::string_view head) {
+  if (looks_like_fit(head)) return TextFormat::fit;
+  if (looks_like_suunto_json(head)) return TextFormat::suunto_json;
+  if (looks_like_subsurface_xml(head)) return TextFormat::subsurface_xml;
+  if (looks_like_uddf(head)) return TextFormat::uddf;
+  if (looks_like_seacraft_csv(head)) return TextFormat::seacraft_csv;
+  if (looks_like_csv_log(head)) return TextFormat::csv_log;
+  return std::nullopt;
+}
+
+std::string format_name(TextFormat format) {
+  switch (format) {
+    case TextFormat::fit:
+      return "fit";
+    case TextFormat::suunto_json:
+      return "suunto-json";
+    case TextFormat::subsurface_xml:
+      return "subsurface-xml";
+    case TextFormat::uddf:
+      return "uddf";
+    case TextFormat::seacraft_csv:
+      return "seacraft-csv";
+    case TextFormat::csv_log:
+      return "divenav-csv";
+  }
+  return "unknown";
+}
+
+DiveFile parse_text(TextFormat format, const std::string& text, const std::string& source) {
+  switch (format) {
+    case TextFormat::fit:
+      return parse_fit_dives(text, source);
+    case TextFormat::suunto_json:
+      return parse_suunto_json(text, source);
+    case TextFormat::subsurface_xml:
+      return parse_subsurface_xml(text, source);
+    case TextFormat::uddf:
+      return parse_uddf(text, source);
+    case TextFormat::seacraft_csv:
+      return parse_seacraft_csv(text, source);
+    case TextFormat::csv_log:
+      return native_log(text, source);
+  }
+  throw std::logic_error("parse_text: unhandled format");
+}
+
+bool is_bundle_path(const std::filesystem::path& path) {
+  std::error_code error;
+  return std::filesystem::is_directory(path, error) || is_zip_file(path);
+}
+
 }  // namespace
 
+std::optional<std::string> dive_format_of(const std::filesystem::path& path) {
+  if (is_bundle_path(path)) {
+    const FileBundle bundle(path);
+    if (looks_like_sensor_logger(bundle)) return "sensor-logger";
+    if (looks_like_phyphox(bundle)) return "phyphox";
+    return std::nullopt;
+  }
+  const auto format = text_format_of(read_file_head(path, kHeadBytes));
+  if (!format) return std::nullopt;
+  return format_name(*format);
+}
+
 DiveFile read_dive_file(const std::filesystem::path& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error) || is_zip_file(path)) return read_bundle(path);
+  if (is_bundle_path(path)) return read_bundle(path);
   const std::string text = read_file_text(path);
   const std::string source = path.string();
   const std::string_view head = std::string_view(text).substr(0, kHeadBytes);
-  if (looks_like_fit(head)) return parse_fit_dives(text, source);
-  if (looks_like_suunto_json(head)) return parse_suunto_json(text, source);
-  if (looks_like_subsurface_xml(head)) return parse_subsurface_xml(text, source);
-  if (looks_like_uddf(head)) return parse_uddf(text, source);
-  if (looks_like_seacraft_csv(head)) return parse_seacraft_csv(text, source);
-  if (looks_like_csv_log(head)) return native_log(text, source);
+  if (const auto format = text_format_of(head)) return parse_text(*format, text, source);
   throw InputError(
       source, 1, 1,
       "not a format DiveNav reads (FIT, Suunto JSON, Subsurface XML, UDDF, Seacraft CSV, "

@@ -9,15 +9,36 @@
 #include "io/input_error.hpp"
 
 namespace divenav {
+namespace {
 
-std::string read_file_text(const std::filesystem::path& path) {
+using GzFile = std::unique_ptr<gzFile_s, int (*)(gzFile)>;
+
+GzFile open_for_reading(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(name, 0, 0, "no such file (or not a regular file)");
   }
-  std::unique_ptr<gzFile_s, int (*)(gzFile)> file(gzopen(name.c_str(), "rb"), gzclose);
+  GzFile file(gzopen(name.c_str(), "rb"), gzclose);
   if (!file) throw InputError(name, 0, 0, "cannot open for reading");
+  return file;
+}
+
+}  // namespace
+
+std::string read_file_head(const std::filesystem::path& path, std::size_t max_bytes) {
+  const GzFile file = open_for_reading(path);
+  std::string text(max_bytes, '\0');
+  const int got = gzread(file.get(), text.data(), static_cast<unsigned>(max_bytes));
+  if (got < 0) throw InputError(path.string(), 0, 0, "read failed (corrupt gzip stream?)");
+  text.resize(static_cast<std::size_t>(got));
+  return text;
+}
+
+std::string read_file_text(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  const GzFile file = open_for_reading(path);
   gzbuffer(file.get(), 1 << 20);
   std::string text;
   const auto size_on_disk = std::filesystem::file_size(path, ec);

@@ -67,4 +67,29 @@ std::string FitWriter::file() const {
   return out;
 }
 
+std::string crafted_dive(bool session_big_endian) {
+  FitWriter fit;
+  fit.define(0, 0, {{1, 2, 0x84}});  // file_id: manufacturer
+  fit.data(0, {1});
+  // record with its own timestamp, then compressed records (local 3) with a developer field.
+  fit.define(2, 20, {{253, 4, 0x86}, {92, 4, 0x86}, {13, 1, 0x01}});
+  fit.data(2, {kStartFit, 0, 20});
+  fit.define(3, 20, {{92, 4, 0x86}, {13, 1, 0x01}}, false, 2);
+  for (int k = 1; k <= 40; ++k) {
+    const auto offset = static_cast<std::uint8_t>((kStartFit + k) & 0x1F);
+    fit.compressed(3, offset, {k * 500, 18});  // 0.5 m per second down
+  }
+  fit.define(1, 18,
+             {{253, 4, 0x86},
+              {2, 4, 0x86},
+              {7, 4, 0x86},
+              {3, 4, 0x85},
+              {4, 4, 0x85},
+              {38, 4, 0x85},
+              {39, 4, 0x85}},
+             session_big_endian);
+  fit.data(1, {kStartFit + 40, kStartFit, 40000, kLat, kLon, kLat + 1000, 0x7FFFFFFF});
+  return fit.file();
+}
+
 }  // namespace divenav::test

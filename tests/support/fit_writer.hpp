@@ -36,4 +36,13 @@ class FitWriter {
   std::string records_;
 };
 
+inline constexpr std::int64_t kStartFit = 1000000010;  // FIT seconds; 10 mod 32: offsets roll over
+inline constexpr std::int64_t kLat = 536870912;        // 45° in semicircles
+inline constexpr std::int64_t kLon = -1431655765;      // -120° in semicircles (rounded)
+
+// A dive as a Garmin writes it: file_id, a record with its own timestamp, 40 compressed-timestamp
+// records (0.5 m per second down, 18 °C, a developer field), a session with the entry position
+// and an invalid exit longitude. Used by the FIT tests and as the fuzz seed (tests/fuzz/fit_seed).
+[[nodiscard]] std::string crafted_dive(bool session_big_endian);
+
 }  // namespace divenav::test
