@@ -99,19 +99,27 @@ fuzz() {
   for source in "$ROOT"/tests/fuzz/fuzz_*.cpp; do
     targets+=("$(basename "$source" .cpp)")
   done
+  # Only the targets: the fuzz build's core and app targets would be a whole sanitized build.
   cmake --build "$dir" --target "${targets[@]}"
   export_sanitizer_options
-  local failed=() log
+  local failed=() log max_len
   for target in "${targets[@]}"; do
     local name=${target#fuzz_}
+    # A reader's bugs show on small inputs; long ones only slow every execution down (the old
+    # 64 KiB bound gave 3k executions/s). A recording's several CSV files need a little more.
+    case "$name" in
+      sensor_logger_*|phyphox_*) max_len=8192 ;;
+      *) max_len=4096 ;;
+    esac
     # The corpus grows in the build folder; the seeds in the repository are only read.
     mkdir -p "$dir/corpus/$name" "$dir/artifacts/$name"
     log="$dir/$target.log"
     echo "run.sh: fuzzing $name for $seconds s"
     if "$dir/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=65536 -print_final_stats=1 -artifact_prefix="$dir/artifacts/$name/" \
+      -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$dir/artifacts/$name/" \
       "$dir/corpus/$name" "$ROOT/tests/fuzz/corpus/$name" >"$log" 2>&1; then
-      grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$log" | sed "s/^/  $name: /"
+      grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb" "$log" |
+        sed "s/^/  $name: /"
     else
       failed+=("$name")
       tail -40 "$log" >&2

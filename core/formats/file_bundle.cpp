@@ -57,10 +57,32 @@ class LineSplitter {
 
 struct FileBundle::Zip {
   zip_t* archive = nullptr;
+  std::string bytes;  // the archive itself when it was given in memory (libzip reads it in place)
   ~Zip() {
     if (archive) zip_discard(archive);
   }
 };
+
+namespace {
+
+// Closes a zip member however the reading ends (a line callback may throw InputError).
+struct ZipMember {
+  zip_file_t* file;
+  ~ZipMember() {
+    if (file) zip_fclose(file);
+  }
+};
+
+zip_t* opened_zip(zip_t* archive, int code, const std::filesystem::path& path) {
+  if (archive) return archive;
+  zip_error_t zip_error;
+  zip_error_init_with_code(&zip_error, code);
+  const std::string why = zip_error_strerror(&zip_error);
+  zip_error_fini(&zip_error);
+  throw InputError(path.string(), 0, 0, "neither a folder nor a readable zip: " + why);
+}
+
+}  // namespace
 
 bool is_zip_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -79,16 +101,32 @@ FileBundle::FileBundle(const std::filesystem::path& path) : path_(path) {
     return;
   }
   int code = 0;
-  zip_t* archive = zip_open(path.c_str(), ZIP_RDONLY, &code);
-  if (!archive) {
-    zip_error_t zip_error;
-    zip_error_init_with_code(&zip_error, code);
-    const std::string why = zip_error_strerror(&zip_error);
-    zip_error_fini(&zip_error);
-    throw InputError(path.string(), 0, 0, "neither a folder nor a readable zip: " + why);
-  }
   zip_ = std::make_unique<Zip>();
-  zip_->archive = archive;
+  zip_->archive = opened_zip(zip_open(path.c_str(), ZIP_RDONLY, &code), code, path);
+  list_zip_members();
+}
+
+std::unique_ptr<FileBundle> FileBundle::from_zip_bytes(std::string bytes,
+                                                       const std::filesystem::path& name) {
+  std::unique_ptr<FileBundle> bundle(new FileBundle());
+  bundle->path_ = name;
+  bundle->zip_ = std::make_unique<Zip>();
+  bundle->zip_->bytes = std::move(bytes);
+  const std::string& kept = bundle->zip_->bytes;
+  zip_error_t error;
+  zip_error_init(&error);
+  zip_source_t* source = zip_source_buffer_create(kept.data(), kept.size(), 0, &error);
+  zip_t* archive = source ? zip_open_from_source(source, ZIP_RDONLY, &error) : nullptr;
+  if (!archive && source) zip_source_free(source);  // zip_open_from_source keeps it on success
+  const int code = zip_error_code_zip(&error);
+  zip_error_fini(&error);
+  bundle->zip_->archive = opened_zip(archive, code, name);
+  bundle->list_zip_members();
+  return bundle;
+}
+
+void FileBundle::list_zip_members() {
+  zip_t* archive = zip_->archive;
   const zip_int64_t count = zip_get_num_entries(archive, 0);
   for (zip_int64_t i = 0; i < count; ++i) {
     const char* name = zip_get_name(archive, static_cast<zip_uint64_t>(i), 0);
@@ -129,22 +167,20 @@ void FileBundle::for_each_line(
     splitter.finish();
     return;
   }
-  zip_file_t* file = zip_fopen(zip_->archive, member.c_str(), 0);
-  if (!file)
+  const ZipMember file{zip_fopen(zip_->archive, member.c_str(), 0)};
+  if (!file.file)
     throw InputError(display_name(member), 0, 0,
                      std::string("cannot open in the zip: ") + zip_strerror(zip_->archive));
   bool go_on = true;
   while (go_on) {
-    const zip_int64_t got = zip_fread(file, buffer.data(), buffer.size());
+    const zip_int64_t got = zip_fread(file.file, buffer.data(), buffer.size());
     if (got < 0) {
-      const std::string why = zip_file_strerror(file);
-      zip_fclose(file);
-      throw InputError(display_name(member), 0, 0, "corrupt zip member: " + why);
+      throw InputError(display_name(member), 0, 0,
+                       std::string("corrupt zip member: ") + zip_file_strerror(file.file));
     }
     if (got == 0) break;
     go_on = splitter.feed(std::string_view(buffer.data(), static_cast<std::size_t>(got)));
   }
-  zip_fclose(file);
   if (go_on) splitter.finish();
 }
 

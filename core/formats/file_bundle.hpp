@@ -17,6 +17,9 @@ class FileBundle {
  public:
   // Throws InputError when the path is neither a folder nor a readable zip.
   explicit FileBundle(const std::filesystem::path& path);
+  // A zip already in memory (`name` is for messages); throws InputError when it is not a zip.
+  [[nodiscard]] static std::unique_ptr<FileBundle> from_zip_bytes(
+      std::string bytes, const std::filesystem::path& name);
   ~FileBundle();
   FileBundle(const FileBundle&) = delete;
   FileBundle& operator=(const FileBundle&) = delete;
@@ -35,6 +38,9 @@ class FileBundle {
   [[nodiscard]] bool is_zip() const { return zip_ != nullptr; }
 
  private:
+  FileBundle() = default;
+  void list_zip_members();
+
   std::filesystem::path path_;
   struct Zip;
   std::unique_ptr<Zip> zip_;

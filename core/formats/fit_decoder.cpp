@@ -224,6 +224,12 @@ void FitReader::read_data(std::uint8_t local, std::size_t record_offset,
       value.number = decode_number(p, field, definition.big_endian);
     }
     if (field.number == kTimestampField && !std::isnan(value.number)) {
+      // FIT times are uint32 seconds; a field 253 of another type (sint64, float) may hold any
+      // value, and converting one outside [0, 2^32) is undefined.
+      if (!(value.number >= 0.0 && value.number <= 4294967295.0)) {
+        fail(record_offset, "timestamp (field 253) " + std::to_string(value.number) +
+                                " is not a FIT time (uint32 seconds)");
+      }
       last_timestamp_ = static_cast<std::uint32_t>(value.number);
       message.timestamp = last_timestamp_;
     }

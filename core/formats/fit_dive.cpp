@@ -1,6 +1,7 @@
 #include "formats/fit_dive.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "io/input_error.hpp"
@@ -40,10 +41,18 @@ struct FitEvent {
   double type;
 };
 
+// A FIT number as written, whole: a field declared float or 64-bit may hold values no int holds,
+// so no cast (undefined outside int's range; found by fuzz_fit).
+std::string whole_number_text(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.0f", value);
+  return text;
+}
+
 std::string manufacturer_name(double id) {
   if (id == 1) return "Garmin";
   if (id == 23) return "Suunto";
-  return std::isnan(id) ? "" : "FIT manufacturer " + std::to_string(static_cast<int>(id));
+  return std::isnan(id) ? "" : "FIT manufacturer " + whole_number_text(id);
 }
 
 void add_position(DiveRecord& dive, double t_s, double lat, double lon, FixKind kind) {
@@ -69,9 +78,8 @@ DiveRecord dive_of_session(const FitSession& session, const std::vector<FitRecor
   add_position(dive, exit_t, session.exit_lat, session.exit_lon, FixKind::exit);
   for (const FitEvent& event : events) {
     if (event.t_fit_s < start || event.t_fit_s > end_fit_s) continue;
-    dive.events.push_back(
-        {event.t_fit_s - start, "fit-event " + std::to_string(static_cast<int>(event.event)),
-         std::isnan(event.type) ? "" : std::to_string(static_cast<int>(event.type))});
+    dive.events.push_back({event.t_fit_s - start, "fit-event " + whole_number_text(event.event),
+                           std::isnan(event.type) ? "" : whole_number_text(event.type)});
   }
   return dive;
 }

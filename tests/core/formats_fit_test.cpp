@@ -81,5 +81,38 @@ TEST(FormatsFit, DataBeforeItsDefinitionIsNamed) {
   }
 }
 
+// Found by fuzz_fit: a timestamp field (253) declared signed holds a negative time, whose cast
+// to FIT's uint32 seconds was undefined behaviour. It is an InputError at the record now.
+TEST(FormatsFit, ATimestampOutsideUint32IsAnInputErrorNotUndefinedBehaviour) {
+  test::FitWriter fit;
+  fit.define(0, 0, {{1, 2, 0x84}});
+  fit.data(0, {1});
+  fit.define(2, 20, {{253, 4, 0x85}, {92, 4, 0x86}});  // timestamp as sint32
+  fit.data(2, {-5, 1000});
+  try {
+    (void)parse_fit_dives(fit.file(), "negative_time.fit");
+    ADD_FAILURE() << "a negative timestamp was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("is not a FIT time"), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("byte offset"), std::string::npos) << error.what();
+  }
+}
+
+// Found by fuzz_fit: a manufacturer declared as float32 held 3.7e16, and its name was made by
+// a cast to int (undefined outside int's range). The number is written whole now.
+TEST(FormatsFit, AManufacturerNumberBeyondIntIsWrittenWhole) {
+  test::FitWriter fit;
+  fit.define(0, 0, {{1, 4, 0x88}});  // file_id: manufacturer as float32
+  fit.data(0, {0x501502F9});         // 1e10 as IEEE 754 single
+  fit.define(2, 20, {{253, 4, 0x86}, {92, 4, 0x86}});
+  fit.data(2, {kStartFit, 1000});
+  fit.define(1, 18, {{253, 4, 0x86}, {2, 4, 0x86}, {7, 4, 0x86}});  // session
+  fit.data(1, {kStartFit + 10, kStartFit, 10000});
+  const DiveFile file = parse_fit_dives(fit.file(), "float_manufacturer.fit");
+  ASSERT_EQ(file.dives.size(), 1u);
+  EXPECT_EQ(file.dives[0].computer, "FIT manufacturer 10000000000");
+}
+
 }  // namespace
 }  // namespace divenav

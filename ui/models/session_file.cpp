@@ -199,8 +199,7 @@ void write_session(const std::filesystem::path& path, const DiveData& data, cons
   }
 }
 
-DiveData read_session_text(std::string_view text, const std::filesystem::path& path,
-                           const LoadProgress& progress, const std::atomic<bool>* cancel) {
+SessionContent parse_session_text(std::string_view text, const std::filesystem::path& path) {
   const std::string source = path.string();
   json j;
   try {
@@ -209,14 +208,15 @@ DiveData read_session_text(std::string_view text, const std::filesystem::path& p
     const auto [line, column] = line_column(text, error.byte > 0 ? error.byte - 1 : 0);
     throw InputError(source, line, column, "session is not valid JSON");
   }
-  const int version = j.value("divenav_session", 0);
+  const int version = j.is_object() ? j.value("divenav_session", 0) : 0;
   if (version != kSessionFormatVersion) {
     throw InputError(source, 0, 0,
                      "session format " + std::to_string(version) +
                          " is not one this DiveNav reads (" +
                          std::to_string(kSessionFormatVersion) + ")");
   }
-  DiveData data;
+  SessionContent content;
+  DiveData& data = content.data;
   try {
     const json& input = j.at("input");
     data.kind = kind_from_word(input.at("kind").get<std::string>(), source);
@@ -226,40 +226,50 @@ DiveData read_session_text(std::string_view text, const std::filesystem::path& p
                   data.settings);
     data.saved_view = read_view(j.value("view", json::object()));
     const json& results = j.at("results");
-    if (progress) progress(0.2, "reading the saved track");
     data.track = parse_track_csv(results.at("track_csv").get<std::string>(), source + " (track)");
     if (results.contains("summary")) {
       data.summary = parse_summary_json(results.at("summary").dump(), source + " (summary)");
     }
-    if (cancel && cancel->load()) throw ProcessCancelled();
     if (data.kind == InputKind::demo && input.contains("demo")) {
       DemoRecipe recipe;
       recipe.scenario = input["demo"].value("scenario", recipe.scenario);
       recipe.seed = input["demo"].value("seed", recipe.seed);
       recipe.grade = input["demo"].value("grade", recipe.grade);
       data.demo = recipe;
-      if (progress) progress(0.5, "simulating the demo's sensor log again (signals)");
-      // The simulator is deterministic: the same recipe gives the same log and truth.
-      const DemoInputs fresh = simulate_demo(recipe);
-      data.log = fresh.log;
-      data.truth = fresh.truth;
     } else if (input.contains("path")) {
       data.input_path = input.at("path").get<std::string>();
-    }
-    if (data.kind == InputKind::sensor_log && !data.input_path.empty()) {
-      if (progress) progress(0.4, "reading the input log again (signals, headings)");
-      reattach_log(data, path, input.value("relative_path", std::string()));
-    }
-    if (data.log) {
-      // The comparison of attitude methods is not stored: it is recomputed from the log.
-      if (progress) progress(0.6, "comparing the attitude methods");
-      LogHeadings headings = headings_of_log(*data.log, data.settings, cancel);
-      data.headings = std::move(headings.headings);
-      data.headings_absolute = headings.absolute;
-      data.filtered_signals = std::move(headings.filtered_signals);
+      content.relative_path = input.value("relative_path", std::string());
     }
   } catch (const json::exception& error) {
     throw InputError(source, 0, 0, std::string("unexpected session content: ") + error.what());
+  }
+  return content;
+}
+
+DiveData read_session_text(std::string_view text, const std::filesystem::path& path,
+                           const LoadProgress& progress, const std::atomic<bool>* cancel) {
+  if (progress) progress(0.2, "reading the saved track");
+  SessionContent content = parse_session_text(text, path);
+  DiveData& data = content.data;
+  if (cancel && cancel->load()) throw ProcessCancelled();
+  if (data.demo) {
+    if (progress) progress(0.5, "simulating the demo's sensor log again (signals)");
+    // The simulator is deterministic: the same recipe gives the same log and truth.
+    const DemoInputs fresh = simulate_demo(*data.demo);
+    data.log = fresh.log;
+    data.truth = fresh.truth;
+  }
+  if (data.kind == InputKind::sensor_log && !data.input_path.empty()) {
+    if (progress) progress(0.4, "reading the input log again (signals, headings)");
+    reattach_log(data, path, content.relative_path);
+  }
+  if (data.log) {
+    // The comparison of attitude methods is not stored: it is recomputed from the log.
+    if (progress) progress(0.6, "comparing the attitude methods");
+    LogHeadings headings = headings_of_log(*data.log, data.settings, cancel);
+    data.headings = std::move(headings.headings);
+    data.headings_absolute = headings.absolute;
+    data.filtered_signals = std::move(headings.filtered_signals);
   }
   return data;
 }

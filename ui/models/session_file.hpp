@@ -23,6 +23,17 @@ inline constexpr int kSessionFormatVersion = 1;
 // Throws std::runtime_error naming the file and the reason when it cannot be written.
 void write_session(const std::filesystem::path& path, const DiveData& data, const ViewState& view);
 
+// What the session's text says, and nothing more: no file is read, the demo is not simulated
+// (what read_session_text adds). InputError (file, line, column) for a malformed session.
+struct SessionContent {
+  DiveData data;
+  std::string relative_path;  // the input log's path relative to the session's folder
+};
+[[nodiscard]] SessionContent parse_session_text(std::string_view text,
+                                                const std::filesystem::path& path);
+
+// The session as the window opens it: parse_session_text, then the demo simulated again or the
+// input log read again.
 // InputError (file, line, column) for a malformed session. The input log is read again for the
 // raw signals when it is still there (a note says so when it is not).
 [[nodiscard]] DiveData read_session_text(std::string_view text, const std::filesystem::path& path,
