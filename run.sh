@@ -91,16 +91,20 @@ fuzz() {
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
     export CCACHE_BASEDIR="$ROOT"
   fi
-  cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DDIVENAV_BUILD_FUZZERS=ON \
-    -DDIVENAV_BUILD_UI=OFF -DDIVENAV_BUILD_TESTS=OFF -DDIVENAV_BUILD_BENCHMARKS=OFF \
-    "${launcher[@]}" >/dev/null
   local targets=()
   for source in "$ROOT"/tests/fuzz/fuzz_*.cpp; do
     targets+=("$(basename "$source" .cpp)")
   done
-  # Only the targets: the fuzz build's core and app targets would be a whole sanitized build.
-  cmake --build "$dir" --target "${targets[@]}"
+  # DIVENAV_FUZZ_PREBUILT=1: run the targets already in build-fuzz/ (a long run right after a
+  # build, without configuring again).
+  if [ -z "${DIVENAV_FUZZ_PREBUILT:-}" ]; then
+    cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DDIVENAV_BUILD_FUZZERS=ON \
+      -DDIVENAV_BUILD_UI=OFF -DDIVENAV_BUILD_TESTS=OFF -DDIVENAV_BUILD_BENCHMARKS=OFF \
+      "${launcher[@]}" >/dev/null
+    # Only the targets: the fuzz build's core and app targets would be a whole sanitized build.
+    cmake --build "$dir" --target "${targets[@]}"
+  fi
   export_sanitizer_options
   local failed=() log max_len
   for target in "${targets[@]}"; do

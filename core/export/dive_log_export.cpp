@@ -65,6 +65,16 @@ double max_depth_of(const Track& track) {
   return deepest;
 }
 
+void append_uddf_site(std::string& out, const std::string& id, const std::string& name,
+                      const LatLon& position) {
+  out += "    <site id=\"" + id + "\">\n      <name>" + xml_escape(name) +
+         "</name>\n      <geography>\n        <latitude>";
+  append_fixed(out, position.lat_deg, 6);
+  out += "</latitude>\n        <longitude>";
+  append_fixed(out, position.lon_deg, 6);
+  out += "</longitude>\n      </geography>\n    </site>\n";
+}
+
 }  // namespace
 
 std::string format_subsurface_xml(const Track& track, const TrackExportSettings& settings) {
@@ -119,19 +129,26 @@ std::string format_uddf(const Track& track, const TrackExportSettings& settings)
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<uddf version=\"3.2.1\">\n"
       "  <generator>\n    <name>DiveNav</name>\n    <type>converter</type>\n  </generator>\n";
   if (positions.entry) {
-    out += "  <divesite>\n    <site id=\"site1\">\n      <name>" + xml_escape(settings.name) +
-           "</name>\n      <geography>\n        <latitude>";
-    append_fixed(out, positions.entry->lat_deg, 6);
-    out += "</latitude>\n        <longitude>";
-    append_fixed(out, positions.entry->lon_deg, 6);
-    out += "</longitude>\n      </geography>\n    </site>\n  </divesite>\n";
+    out += "  <divesite>\n";
+    append_uddf_site(out, "site1", settings.name, *positions.entry);
+    // Entry and exit as sites too: UDDF 3.2 gives a position only to a site (uddf.cpp reads
+    // the "-entry"/"-exit" ids back as the dive's entry and exit fixes).
+    append_uddf_site(out, "site1-entry", settings.name + ": entry", *positions.entry);
+    if (positions.exit) {
+      append_uddf_site(out, "site1-exit", settings.name + ": exit (reconstructed)",
+                       *positions.exit);
+    }
+    out += "  </divesite>\n";
   }
   out +=
       "  <profiledata>\n    <repetitiongroup id=\"rg1\">\n      <dive id=\"dive1\">\n"
       "        <informationbeforedive>\n";
   if (settings.start_utc_s)
     out += "          <datetime>" + format_iso8601_utc(*settings.start_utc_s) + "</datetime>\n";
-  if (positions.entry) out += "          <link ref=\"site1\"/>\n";
+  if (positions.entry) {
+    out += "          <link ref=\"site1\"/>\n          <link ref=\"site1-entry\"/>\n";
+  }
+  if (positions.exit) out += "          <link ref=\"site1-exit\"/>\n";
   out += "        </informationbeforedive>\n        <samples>\n";
   const double t0 = track.size() ? track.t_s.front() : 0.0;
   for (const std::size_t row : thinned_rows(track, settings.every_s)) {

@@ -22,6 +22,18 @@ struct Site {
   std::optional<LatLon> position;
 };
 
+// UDDF 3.2 has a position only for dive sites (<geography>): DiveNav's export writes the entry
+// and exit points as two more sites linked by the dive, their ids ending in "-entry" and "-exit"
+// (docs/formats.md, "Exports"); every other linked site is the dive site.
+FixKind site_link_kind(std::string_view ref) {
+  const auto ends_with = [&](std::string_view suffix) {
+    return ref.size() > suffix.size() && ref.substr(ref.size() - suffix.size()) == suffix;
+  };
+  if (ends_with("-entry")) return FixKind::entry;
+  if (ends_with("-exit")) return FixKind::exit;
+  return FixKind::site;
+}
+
 class UddfParser {
  public:
   UddfParser(std::string_view text, const std::string& source) : xml_(text, source) {}
@@ -99,12 +111,14 @@ DiveRecord UddfParser::read_dive(const pugi::xml_node& dive) {
   const pugi::xml_node before = dive.child("informationbeforedive");
   read_start(before, record);
   for (const pugi::xml_node& link : before.children("link")) {
-    const auto site = sites_.find(link.attribute("ref").value());
+    const std::string ref = link.attribute("ref").value();
+    const auto site = sites_.find(ref);
     if (site == sites_.end()) continue;  // buddies, equipment
-    record.site = site->second.name;
+    const FixKind kind = site_link_kind(ref);
+    if (kind == FixKind::site) record.site = site->second.name;
     if (site->second.position) {
-      record.fixes.push_back(
-          {kNaN, site->second.position->lat_deg, site->second.position->lon_deg, FixKind::site});
+      record.fixes.push_back({kind == FixKind::site ? kNaN : 0.0, site->second.position->lat_deg,
+                              site->second.position->lon_deg, kind});
     }
   }
   const pugi::xml_node after = dive.child("informationafterdive");
@@ -113,6 +127,10 @@ DiveRecord UddfParser::read_dive(const pugi::xml_node& dive) {
   if (const double d = xml_.child_number(after, "diveduration"); !std::isnan(d))
     record.declared_duration_s = d;
   read_samples(dive.child("samples"), record);
+  // The exit is where the diver came up: at the end of the profile.
+  for (DiveFix& fix : record.fixes) {
+    if (fix.kind == FixKind::exit) fix.t_s = record.duration_s();
+  }
   return record;
 }
 

@@ -79,10 +79,36 @@ TEST(DiveLogExport, UddfReadsBackWithSiteProfileAndHeading) {
   EXPECT_DOUBLE_EQ(*dive.declared_duration_s, 120.0);
   EXPECT_NEAR(dive.samples[3].temp_c, 14.0, 1e-9);  // written in kelvin
   EXPECT_DOUBLE_EQ(dive.samples[3].bearing_deg, 90.0);
-  ASSERT_EQ(dive.fixes.size(), 1u);
+  EXPECT_EQ(dive.site, "Calanque");
+  ASSERT_EQ(dive.fixes.size(), 3u);  // site, entry, exit
   EXPECT_EQ(dive.fixes[0].kind, FixKind::site);
   EXPECT_NEAR(dive.fixes[0].lon_deg, 5.3475, 1e-6);
   EXPECT_FALSE(dive.start_is_local);
+}
+
+// Issue 11's UDDF export had no entry or exit: both are sites with <geography> now, read back
+// by our own reader as the dive's entry (t = 0) and exit (at the end of the profile).
+TEST(DiveLogExport, UddfCarriesTheEntryAndTheReconstructedExit) {
+  const DiveFile file =
+      parse_uddf(format_track(east_track(), TrackFormat::uddf, every_10s()), "export.uddf");
+  const DiveRecord& dive = file.dives.at(0);
+  ASSERT_EQ(dive.fixes.size(), 3u);
+  EXPECT_EQ(dive.fixes[1].kind, FixKind::entry);
+  EXPECT_DOUBLE_EQ(dive.fixes[1].t_s, 0.0);
+  EXPECT_NEAR(dive.fixes[1].lat_deg, 43.2951, 1e-6);
+  EXPECT_NEAR(dive.fixes[1].lon_deg, 5.3475, 1e-6);
+  const DiveFix& exit = dive.fixes[2];
+  EXPECT_EQ(exit.kind, FixKind::exit);
+  EXPECT_DOUBLE_EQ(exit.t_s, 120.0);
+  // 60 m east of the entry (written to 6 decimals, ±0.05 m), on the same latitude.
+  EXPECT_NEAR((exit.lon_deg - 5.3475) * metres_per_degree_lon(43.2951), 60.0, 0.05);
+  EXPECT_NEAR(exit.lat_deg, 43.2951, 1e-6);
+  // Without an origin there is no position to write: no site, no entry, no exit.
+  Track unplaced = east_track();
+  unplaced.origin.reset();
+  EXPECT_TRUE(parse_uddf(format_track(unplaced, TrackFormat::uddf, every_10s()), "x.uddf")
+                  .dives.at(0)
+                  .fixes.empty());
 }
 
 TEST(DiveLogExport, WithoutAnOriginTheDiveLogsKeepTheProfileAndNoPosition) {
