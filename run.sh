@@ -6,9 +6,10 @@
 #   ./run.sh build   install what is missing and build only
 #   ./run.sh sanitize          the whole suite under ASan + UBSan in build-sanitize/
 #                              (DIVENAV_SANITIZE_UI=OFF: without the window and its tests)
-#   ./run.sh fuzz [SECONDS]    builds the libFuzzer targets (clang, core only) in build-fuzz/ and
-#                              runs each SECONDS (default 60) on tests/fuzz/corpus/; fails on any
-#                              crash, leak or timeout
+#   ./run.sh fuzz [SECONDS]    builds the libFuzzer targets (clang, the readers only) in
+#                              build-fuzz/ and runs each SECONDS (default 60) on
+#                              tests/fuzz/corpus/; fails on any crash, leak or timeout
+#                              (DIVENAV_FUZZ_PREBUILT=1: run the targets built before, no build)
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)

@@ -79,12 +79,9 @@ BatchRow computer_row(const DiveFile& file, std::size_t number, const fs::path& 
   DiveSummary summary;
   summarise_track(track, summary);
   row.distance_m = summary.distance_m;
-  // Placed at the exit when there is no entry fix: then the end matches by construction.
-  const bool has_entry = std::any_of(dive.fixes.begin(), dive.fixes.end(),
-                                     [](const DiveFix& fix) { return fix.kind == FixKind::entry; });
-  if (has_entry) row.end_error_m = end_error_m(track, dive.fixes);
+  row.end_error_m = end_error_m(track, dive.fixes);
   write_track_csv(out / fmt::format("route-{}.csv", number), track);
-  row.message = "the device's own route";
+  row.message = "the device's own route, corrected by its fixes";
   return row;
 }
 

@@ -21,8 +21,8 @@ struct BatchRow {
   std::optional<double> max_depth_m;
   std::optional<double> distance_m;  // horizontal path of the track (or the device's route)
   // Horizontal distance from the track, at the time of the dive's last surface fix after the
-  // entry, to that fix. For an IMU log processed with its fixes this is the filter's residual;
-  // for a device's route placed at the entry fix it is the route's own end error.
+  // entry, to that fix: the residual of the track's fit to its fixes (the filter for an IMU log,
+  // the drift correction for a device's route), empty without such a fix.
   std::optional<double> end_error_m;
   BatchStatus status = BatchStatus::ok;
   std::string message;

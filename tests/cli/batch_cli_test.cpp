@@ -97,15 +97,27 @@ std::map<std::string, std::map<std::string, std::string>> summary_rows(const fs:
 
 class BatchCli : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    scratch_ = new fs::path(test::scratch_dir("batch_cli"));
-    tree_ = new fs::path(*scratch_ / "tree");
-    truth_a_ = new Track(simulated_log(*scratch_, *tree_ / "site_a" / "dive1" / "log.csv", 1, 20));
-    truth_b_ = new Track(simulated_log(*scratch_, *tree_ / "site_b" / "log.csv", 2, 10));
-    write(*tree_ / "site_b" / "broken.csv",
+  // Each test its own tree: CTest runs them as parallel processes.
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    scratch_ = test::scratch_dir("batch_cli_" + name);
+    tree_ = scratch_ / "tree";
+    truth_a_ = simulated_log(scratch_, tree_ / "site_a" / "dive1" / "log.csv", 1, 20);
+    truth_b_ = simulated_log(scratch_, tree_ / "site_b" / "log.csv", 2, 10);
+    write(tree_ / "site_b" / "broken.csv",
           "t,ax,ay,az,gx,gy,gz\n0,0,0,9.8,0,0,0\n0.05,0,zero,9.8,0,0,0\n");
-    write(*tree_ / "notes.txt", "dive plan for Saturday: meet at the pier at nine\n");
-    write(*tree_ / "computer" / "log.ssrf",
+    // A scooter console's route: 20 m north at 5 m, surfacing, 2 m more (formats test's file).
+    std::string scooter =
+        "Date,Time,Pos3Dx,Pos3Dy,Pos3Dz,Course,Pitch,Roll,Distance,Speed,Temp,BattV\n";
+    for (int i = 0; i <= 10; ++i) {
+      scooter += "1.6.2025,10:00:" + std::string(i < 5 ? "0" : "") + std::to_string(2 * i) + "," +
+                 std::to_string(2 * i) + ",0," + (i < 10 ? "5" : "0.2") + ",0,0,0," +
+                 std::to_string(2 * i) + ",60,20,4.1\n";
+    }
+    scooter += "1.6.2025,10:00:22,22,0,0.1,0,0,0,22,60,20,4.1\n";
+    write(tree_ / "scooter" / "console.csv", scooter);
+    write(tree_ / "notes.txt", "dive plan for Saturday: meet at the pier at nine\n");
+    write(tree_ / "computer" / "log.ssrf",
           "<divelog program='subsurface' version='3'><dives>\n"
           "<dive number='1' date='2024-05-01' time='09:00:00'><divecomputer model='Perdix'>\n"
           "<sample time='0:00 min' depth='0.0 m'/><sample time='5:00 min' depth='12.5 m'/>\n"
@@ -114,41 +126,32 @@ class BatchCli : public ::testing::Test {
           "<sample time='0:00 min' depth='0.0 m'/><sample time='20:00 min' depth='7.0 m'/>\n"
           "</divecomputer></dive></dives></divelog>\n");
   }
-  static void TearDownTestSuite() {
-    delete truth_b_;
-    delete truth_a_;
-    delete tree_;
-    delete scratch_;
-  }
-  static fs::path* scratch_;
-  static fs::path* tree_;
-  static Track* truth_a_;
-  static Track* truth_b_;
+  fs::path scratch_;
+  fs::path tree_;
+  Track truth_a_;
+  Track truth_b_;
 };
-fs::path* BatchCli::scratch_ = nullptr;
-fs::path* BatchCli::tree_ = nullptr;
-Track* BatchCli::truth_a_ = nullptr;
-Track* BatchCli::truth_b_ = nullptr;
 
 TEST_F(BatchCli, ProcessesEveryDiveSkipsTheRestAndListsTheFailure) {
-  const auto before = snapshot(*tree_);
-  const fs::path out = *scratch_ / "out";
+  const auto before = snapshot(tree_);
+  const fs::path out = scratch_ / "out";
   std::string output;
-  EXPECT_EQ(test::run_divenav("batch " + tree_->string() + " --out " + out.string() + " --jobs 2",
+  EXPECT_EQ(test::run_divenav("batch " + tree_.string() + " --out " + out.string() + " --jobs 2",
                               &output),
             1)
       << output;
   EXPECT_NE(output.find("these inputs failed:\n  site_b/broken.csv: "), std::string::npos)
       << output;
-  EXPECT_NE(output.find("batch: 5/5 inputs, 1 failed, 1 skipped"), std::string::npos) << output;
-  EXPECT_EQ(snapshot(*tree_), before) << "the batch wrote into or changed its input tree";
+  EXPECT_NE(output.find("batch: 6/6 inputs, 1 failed, 1 skipped"), std::string::npos) << output;
+  EXPECT_EQ(snapshot(tree_), before) << "the batch wrote into or changed its input tree";
 
   const auto rows = summary_rows(out / "summary.csv");
-  ASSERT_EQ(rows.size(), 6u);  // 2 logs, 2 dives of the computer, the broken log, the note
+  // 2 logs, 2 dives of the computer, the scooter, the broken log, the note
+  ASSERT_EQ(rows.size(), 7u);
   // The reconstructions against the simulator's truth: duration to a sample, depth from the
   // pressure sensor to 0.5 m, the path to 15 %.
   for (const auto& [file, truth] :
-       {std::pair{"site_a/dive1/log.csv#1", truth_a_}, std::pair{"site_b/log.csv#1", truth_b_}}) {
+       {std::pair{"site_a/dive1/log.csv#1", &truth_a_}, std::pair{"site_b/log.csv#1", &truth_b_}}) {
     SCOPED_TRACE(file);
     const auto& row = rows.at(file);
     EXPECT_EQ(row.at("status"), "ok");
@@ -170,6 +173,13 @@ TEST_F(BatchCli, ProcessesEveryDiveSkipsTheRestAndListsTheFailure) {
   EXPECT_DOUBLE_EQ(std::stod(rows.at("computer/log.ssrf#1").at("max_depth_m")), 12.5);
   EXPECT_TRUE(fs::exists(out / "computer" / "log.ssrf" / "inspection.json"));
 
+  const auto& scooter = rows.at("scooter/console.csv#1");
+  EXPECT_EQ(scooter.at("format"), "seacraft-csv");
+  EXPECT_NEAR(std::stod(scooter.at("distance_m")), 22.0, 1e-6);  // the route's own path
+  EXPECT_DOUBLE_EQ(std::stod(scooter.at("duration_s")), 22.0);
+  EXPECT_EQ(scooter.at("end_error_m"), "");  // no geographic fix to compare with
+  EXPECT_TRUE(fs::exists(out / "scooter" / "console.csv" / "route-1.csv"));
+
   const auto& broken = rows.at("site_b/broken.csv#");
   EXPECT_EQ(broken.at("status"), "failed");
   EXPECT_NE(broken.at("message").find("broken.csv:3:"), std::string::npos)
@@ -178,14 +188,14 @@ TEST_F(BatchCli, ProcessesEveryDiveSkipsTheRestAndListsTheFailure) {
 }
 
 TEST_F(BatchCli, TheSameTreeGivesTheSameSummaryWithOneJobOrTwo) {
-  const fs::path one = *scratch_ / "one";
-  const fs::path two = *scratch_ / "two";
+  const fs::path one = scratch_ / "one";
+  const fs::path two = scratch_ / "two";
   std::string output;
-  EXPECT_EQ(test::run_divenav("batch " + tree_->string() + " --out " + one.string() + " --jobs 1",
+  EXPECT_EQ(test::run_divenav("batch " + tree_.string() + " --out " + one.string() + " --jobs 1",
                               &output),
             1)
       << output;
-  EXPECT_EQ(test::run_divenav("batch " + tree_->string() + " --out " + two.string() + " --jobs 2",
+  EXPECT_EQ(test::run_divenav("batch " + tree_.string() + " --out " + two.string() + " --jobs 2",
                               &output),
             1)
       << output;
@@ -195,12 +205,12 @@ TEST_F(BatchCli, TheSameTreeGivesTheSameSummaryWithOneJobOrTwo) {
 TEST_F(BatchCli, RefusesAnOutputFolderInsideTheInputs) {
   std::string output;
   EXPECT_EQ(
-      test::run_divenav(
-          "batch " + tree_->string() + " --out " + (*tree_ / "site_a" / "out").string(), &output),
+      test::run_divenav("batch " + tree_.string() + " --out " + (tree_ / "site_a" / "out").string(),
+                        &output),
       2)
       << output;
   EXPECT_NE(output.find("lies inside DIR"), std::string::npos) << output;
-  EXPECT_FALSE(fs::exists(*tree_ / "site_a" / "out"));
+  EXPECT_FALSE(fs::exists(tree_ / "site_a" / "out"));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ file(GLOB DIVENAV_READER_SOURCES CONFIGURE_DEPENDS
      ${_core}/io/*.cpp ${_core}/formats/*.cpp ${_core}/plan/*.cpp)
 list(APPEND DIVENAV_READER_SOURCES ${_core}/geo/georeference.cpp
      ${_core}/pipeline/depth_from_pressure.cpp ${_core}/track/track.cpp
+     ${_core}/position/route_drift.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/reader_input.cpp)
 add_library(divenav_readers_fuzz STATIC ${DIVENAV_READER_SOURCES})
 target_include_directories(divenav_readers_fuzz PUBLIC ${_core})
