@@ -101,18 +101,19 @@ std::vector<BatchRow> computer_rows(const DiveFile& file, const fs::path& out) {
   return rows;
 }
 
+// The rows of an input whose format is known.
 std::vector<BatchRow> rows_of(const fs::path& input, const fs::path& out,
                               const ProcessSettings& settings) {
-  const auto format = dive_format_of(input);
-  if (!format) {
-    BatchRow row;
-    row.status = BatchStatus::skipped;
-    row.message = "not a dive file (no format DiveNav reads)";
-    return {row};
-  }
   DiveFile file = read_dive_file(input);
   if (file.imu) return {imu_row(std::move(file), out, settings)};
   return computer_rows(file, out);
+}
+
+BatchRow skipped_row() {
+  BatchRow row;
+  row.status = BatchStatus::skipped;
+  row.message = "not a dive file (no format DiveNav reads)";
+  return row;
 }
 
 BatchRow failed_row(std::string message) {
@@ -154,12 +155,17 @@ std::vector<BatchRow> run_batch_job(const fs::path& input, const fs::path& root,
                                     const fs::path& out_root, const ProcessSettings& settings) {
   const fs::path relative = input.lexically_relative(root);
   std::vector<BatchRow> rows;
+  std::optional<std::string> format;
   try {
-    rows = rows_of(input, out_root / relative, settings);
+    format = dive_format_of(input);
+    rows = format ? rows_of(input, out_root / relative, settings) : std::vector{skipped_row()};
   } catch (const InputError& error) {
     rows = {failed_row(error.what())};
   } catch (const std::exception& error) {
     rows = {failed_row(fmt::format("{}: {}", input.string(), error.what()))};
+  }
+  if (format) {
+    for (BatchRow& row : rows) row.format = *format;  // a failed read still says what it was
   }
   for (BatchRow& row : rows) row.file = relative.generic_string();
   return rows;

@@ -213,5 +213,32 @@ TEST_F(BatchCli, RefusesAnOutputFolderInsideTheInputs) {
   EXPECT_FALSE(fs::exists(tree_ / "site_a" / "out"));
 }
 
+// A phone recording is a folder of CSV files: one input (its format from the member names),
+// never each CSV alone; phyphox's own meta/ subfolder belongs to its recording. A folder holding
+// two recordings is no recording itself.
+TEST(BatchCliFolders, EachRecordingFolderIsOneInput) {
+  const fs::path scratch = test::scratch_dir("batch_cli_folders");
+  const fs::path tree = scratch / "tree";
+  const std::string xyz = "time,seconds_elapsed,z,y,x\n1717236000000000000,0,0.1,0,0.2\n";
+  for (const char* name : {"Accelerometer.csv", "Gravity.csv", "Gyroscope.csv"}) {
+    write(tree / "phone" / "logger" / name, xyz);
+  }
+  write(tree / "phone" / "logger" / "Metadata.csv",
+        "version,device name,recording time,platform\n3,phone,2024-06-01_10-00-00,iOS\n");
+  write(tree / "phone" / "phyphox" / "Raw Data.csv",
+        "\"Time (s)\",\"Acceleration x (m/s^2)\"\n0,0.1\n");
+  write(tree / "phone" / "phyphox" / "meta" / "time.csv", "\"event\",\"experiment time\"\n");
+  write(tree / "phone" / "phyphox" / "meta" / "device.csv", "\"property\",\"value\"\n");
+  std::string output;
+  (void)test::run_divenav("batch " + tree.string() + " --out " + (scratch / "out").string(),
+                          &output);
+  const auto rows = summary_rows(scratch / "out" / "summary.csv");
+  ASSERT_EQ(rows.size(), 2u) << output;
+  EXPECT_EQ(rows.begin()->first.substr(0, rows.begin()->first.find('#')), "phone/logger");
+  EXPECT_EQ(rows.begin()->second.at("format"), "sensor-logger");
+  EXPECT_EQ(std::next(rows.begin())->first.substr(0, 13), "phone/phyphox");
+  EXPECT_EQ(std::next(rows.begin())->second.at("format"), "phyphox");
+}
+
 }  // namespace
 }  // namespace divenav
