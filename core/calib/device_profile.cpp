@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "formats/json_text.hpp"
 #include "io/file_text.hpp"
 #include "io/input_error.hpp"
 #include "signal/noise_report.hpp"
@@ -205,13 +206,7 @@ void save_device_profile(const std::filesystem::path& path, const DeviceCalibrat
 
 DeviceCalibration load_device_profile(const std::filesystem::path& path) {
   const std::string text = read_file_text(path);
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    const auto [line, column] = line_column(text, error.byte > 0 ? error.byte - 1 : 0);
-    throw InputError(path.string(), line, column, std::string("device profile: ") + error.what());
-  }
+  const nlohmann::json json = parse_json_text(text, path.string(), "device profile");
   return device_profile_from_json(json, path.string());
 }
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "formats/json_positions.hpp"
+#include "formats/json_text.hpp"
 #include "formats/text_position.hpp"
 #include "formats/utc_time.hpp"
 #include "io/input_error.hpp"
@@ -159,13 +160,7 @@ void SuuntoParser::read_header(const json& header) {
 }
 
 DiveFile SuuntoParser::run() {
-  json document;
-  try {
-    document = json::parse(text_);
-  } catch (const json::parse_error& error) {
-    const TextPosition at = position_of_offset(text_, error.byte > 0 ? error.byte - 1 : 0);
-    throw InputError(source_, at.line, at.column, std::string("not valid JSON: ") + error.what());
-  }
+  json document = parse_json_text(text_, source_);
   const json* samples = nullptr;
   if (document.is_object() && document.contains("DeviceLog") && document["DeviceLog"].is_object()) {
     const json& log = document["DeviceLog"];

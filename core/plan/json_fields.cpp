@@ -2,18 +2,14 @@
 
 #include <sstream>
 
+#include "formats/json_text.hpp"
 #include "io/input_error.hpp"
 
 namespace divenav {
 namespace {
 
 nlohmann::json parse_or_throw(const std::string& file, const std::string& text) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    const TextPosition at = position_of_offset(text, error.byte > 0 ? error.byte - 1 : 0);
-    throw InputError(file, at.line, at.column, std::string("not valid JSON: ") + error.what());
-  }
+  return parse_json_text(text, file);
 }
 
 std::string join(const std::set<std::string>& words) {

@@ -315,5 +315,16 @@ TEST(FormatsWritten, DiveComputerFilesAreNotImuLogs) {
   }
 }
 
+// The same overflow as in plans (fuzz_plan_file): a Suunto export with 1e400 is an InputError
+// at its line and column, not an uncaught nlohmann::json::out_of_range.
+TEST(FormatsWritten, SuuntoNumberBeyondADoubleIsAnInputError) {
+  const auto dir = test::scratch_dir("formats_suunto_overflow");
+  write(dir / "big.json", "{\"DeviceLog\": {\"Samples\": [\n {\"Depth\": 1e400}]}}\n");
+  EXPECT_EQ(error_of(dir / "big.json"),
+            (dir / "big.json").string() +
+                ":2:12: not valid JSON: [json.exception.out_of_range.406] number overflow parsing "
+                "'1e400'");
+}
+
 }  // namespace
 }  // namespace divenav

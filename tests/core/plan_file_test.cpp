@@ -109,5 +109,13 @@ TEST(PlanFile, LocationsOfNestedValues) {
   EXPECT_EQ(loc.value("/a/7").line, 2u);  // missing: the nearest ancestor
 }
 
+// Found by fuzz_plan_file: a number beyond a double (nlohmann's out_of_range, not a
+// parse_error) escaped every catch and ended the program. Now an InputError at its place.
+TEST(PlanFile, ANumberBeyondADoubleIsAnInputErrorAtItsPlace) {
+  EXPECT_EQ(error_of("{\n  \"divenav_plan\": 1,\n  \"water\": 2e1013\n}"),
+            "plan.json:3:12: not valid JSON: [json.exception.out_of_range.406] number overflow "
+            "parsing '2e1013'");
+}
+
 }  // namespace
 }  // namespace divenav

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "formats/json_text.hpp"
 #include "io/input_error.hpp"
 #include "io/log_reader.hpp"
 #include "pipeline/summary_reader.hpp"
@@ -201,13 +202,7 @@ void write_session(const std::filesystem::path& path, const DiveData& data, cons
 
 SessionContent parse_session_text(std::string_view text, const std::filesystem::path& path) {
   const std::string source = path.string();
-  json j;
-  try {
-    j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& error) {
-    const auto [line, column] = line_column(text, error.byte > 0 ? error.byte - 1 : 0);
-    throw InputError(source, line, column, "session is not valid JSON");
-  }
+  const json j = parse_json_text(text, source, "session is not valid JSON");
   const int version = j.is_object() ? j.value("divenav_session", 0) : 0;
   if (version != kSessionFormatVersion) {
     throw InputError(source, 0, 0,
