@@ -6,9 +6,10 @@
 #   ./run.sh build   install what is missing and build only
 #   ./run.sh sanitize          the whole suite under ASan + UBSan in build-sanitize/
 #                              (DIVENAV_SANITIZE_UI=OFF: without the window and its tests)
-#   ./run.sh fuzz [SECONDS]    builds the libFuzzer targets (clang, core only) in build-fuzz/ and
-#                              runs each SECONDS (default 60) on tests/fuzz/corpus/; fails on any
-#                              crash, leak or timeout
+#   ./run.sh fuzz [SECONDS]    builds the libFuzzer targets (clang, the readers only) in
+#                              build-fuzz/ and runs each SECONDS (default 60) on
+#                              tests/fuzz/corpus/; fails on any crash, leak or timeout
+#                              (DIVENAV_FUZZ_PREBUILT=1: run the targets built before, no build)
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
@@ -91,27 +92,39 @@ fuzz() {
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
     export CCACHE_BASEDIR="$ROOT"
   fi
-  cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DDIVENAV_BUILD_FUZZERS=ON \
-    -DDIVENAV_BUILD_UI=OFF -DDIVENAV_BUILD_TESTS=OFF -DDIVENAV_BUILD_BENCHMARKS=OFF \
-    "${launcher[@]}" >/dev/null
   local targets=()
   for source in "$ROOT"/tests/fuzz/fuzz_*.cpp; do
     targets+=("$(basename "$source" .cpp)")
   done
-  cmake --build "$dir" --target "${targets[@]}"
+  # DIVENAV_FUZZ_PREBUILT=1: run the targets already in build-fuzz/ (a long run right after a
+  # build, without configuring again).
+  if [ -z "${DIVENAV_FUZZ_PREBUILT:-}" ]; then
+    cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DDIVENAV_BUILD_FUZZERS=ON \
+      -DDIVENAV_BUILD_UI=OFF -DDIVENAV_BUILD_TESTS=OFF -DDIVENAV_BUILD_BENCHMARKS=OFF \
+      "${launcher[@]}" >/dev/null
+    # Only the targets: the fuzz build's core and app targets would be a whole sanitized build.
+    cmake --build "$dir" --target "${targets[@]}"
+  fi
   export_sanitizer_options
-  local failed=() log
+  local failed=() log max_len
   for target in "${targets[@]}"; do
     local name=${target#fuzz_}
+    # A reader's bugs show on small inputs; long ones only slow every execution down (the old
+    # 64 KiB bound gave 3k executions/s). A recording's several CSV files need a little more.
+    case "$name" in
+      sensor_logger_*|phyphox_*) max_len=8192 ;;
+      *) max_len=4096 ;;
+    esac
     # The corpus grows in the build folder; the seeds in the repository are only read.
     mkdir -p "$dir/corpus/$name" "$dir/artifacts/$name"
     log="$dir/$target.log"
     echo "run.sh: fuzzing $name for $seconds s"
     if "$dir/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=65536 -print_final_stats=1 -artifact_prefix="$dir/artifacts/$name/" \
+      -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$dir/artifacts/$name/" \
       "$dir/corpus/$name" "$ROOT/tests/fuzz/corpus/$name" >"$log" 2>&1; then
-      grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$log" | sed "s/^/  $name: /"
+      grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb" "$log" |
+        sed "s/^/  $name: /"
     else
       failed+=("$name")
       tail -40 "$log" >&2

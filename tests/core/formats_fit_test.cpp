@@ -12,34 +12,8 @@
 namespace divenav {
 namespace {
 
-constexpr std::int64_t kStartFit = 1000000010;  // FIT seconds; 10 mod 32, so offsets roll over
-constexpr std::int64_t kLat = 536870912;        // 45° in semicircles
-constexpr std::int64_t kLon = -1431655765;      // -120° in semicircles (rounded)
-
-std::string crafted_dive(bool session_big_endian) {
-  test::FitWriter fit;
-  fit.define(0, 0, {{1, 2, 0x84}});  // file_id: manufacturer
-  fit.data(0, {1});
-  // record with its own timestamp, then compressed records (local 3) with a developer field.
-  fit.define(2, 20, {{253, 4, 0x86}, {92, 4, 0x86}, {13, 1, 0x01}});
-  fit.data(2, {kStartFit, 0, 20});
-  fit.define(3, 20, {{92, 4, 0x86}, {13, 1, 0x01}}, false, 2);
-  for (int k = 1; k <= 40; ++k) {
-    const auto offset = static_cast<std::uint8_t>((kStartFit + k) & 0x1F);
-    fit.compressed(3, offset, {k * 500, 18});  // 0.5 m per second down
-  }
-  fit.define(1, 18,
-             {{253, 4, 0x86},
-              {2, 4, 0x86},
-              {7, 4, 0x86},
-              {3, 4, 0x85},
-              {4, 4, 0x85},
-              {38, 4, 0x85},
-              {39, 4, 0x85}},
-             session_big_endian);
-  fit.data(1, {kStartFit + 40, kStartFit, 40000, kLat, kLon, kLat + 1000, 0x7FFFFFFF});
-  return fit.file();
-}
+using test::crafted_dive;
+using test::kStartFit;
 
 TEST(FormatsFit, DecodesCompressedTimestampsDeveloperFieldsAndBothByteOrders) {
   for (const bool big_endian : {false, true}) {
@@ -105,6 +79,39 @@ TEST(FormatsFit, DataBeforeItsDefinitionIsNamed) {
               std::string::npos)
         << error.what();
   }
+}
+
+// Found by fuzz_fit: a timestamp field (253) declared signed holds a negative time, whose cast
+// to FIT's uint32 seconds was undefined behaviour. It is an InputError at the record now.
+TEST(FormatsFit, ATimestampOutsideUint32IsAnInputErrorNotUndefinedBehaviour) {
+  test::FitWriter fit;
+  fit.define(0, 0, {{1, 2, 0x84}});
+  fit.data(0, {1});
+  fit.define(2, 20, {{253, 4, 0x85}, {92, 4, 0x86}});  // timestamp as sint32
+  fit.data(2, {-5, 1000});
+  try {
+    (void)parse_fit_dives(fit.file(), "negative_time.fit");
+    ADD_FAILURE() << "a negative timestamp was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("is not a FIT time"), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("byte offset"), std::string::npos) << error.what();
+  }
+}
+
+// Found by fuzz_fit: a manufacturer declared as float32 held 3.7e16, and its name was made by
+// a cast to int (undefined outside int's range). The number is written whole now.
+TEST(FormatsFit, AManufacturerNumberBeyondIntIsWrittenWhole) {
+  test::FitWriter fit;
+  fit.define(0, 0, {{1, 4, 0x88}});  // file_id: manufacturer as float32
+  fit.data(0, {0x501502F9});         // 1e10 as IEEE 754 single
+  fit.define(2, 20, {{253, 4, 0x86}, {92, 4, 0x86}});
+  fit.data(2, {kStartFit, 1000});
+  fit.define(1, 18, {{253, 4, 0x86}, {2, 4, 0x86}, {7, 4, 0x86}});  // session
+  fit.data(1, {kStartFit + 10, kStartFit, 10000});
+  const DiveFile file = parse_fit_dives(fit.file(), "float_manufacturer.fit");
+  ASSERT_EQ(file.dives.size(), 1u);
+  EXPECT_EQ(file.dives[0].computer, "FIT manufacturer 10000000000");
 }
 
 }  // namespace
