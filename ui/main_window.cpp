@@ -8,6 +8,7 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
@@ -19,6 +20,8 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <cstdio>
+#include <utility>
 
 #include "dialogs/import_dialog.hpp"
 #include "export/track_export.hpp"
@@ -40,14 +43,18 @@
 #include "vtk/vtk_view_widget.hpp"
 #include "window/load_job.hpp"
 #include "window/recent_files.hpp"
+#include "window/session_autosave.hpp"
 #include "window/session_keeper.hpp"
 
 namespace divenav::ui {
 
 namespace {
 
+// Formats are found from the content (docs/formats.md); the filter only helps to find files.
 const QString kOpenFilter = QObject::tr(
-    "Dive files (*.csv *.csv.gz *.gz *.divenav *.json);;Sensor logs (*.csv *.csv.gz);;"
+    "Dive files (*.csv *.csv.gz *.gz *.divenav *.json *.fit *.xml *.ssrf *.uddf *.zip);;"
+    "Sensor logs and phone recordings (*.csv *.csv.gz *.gz *.zip);;"
+    "Dive computers (*.json *.fit *.xml *.ssrf *.uddf);;Scooter consoles (*.csv);;"
     "DiveNav sessions (*.divenav *.json);;All files (*)");
 
 std::filesystem::path to_path(const QString& path) {
@@ -100,6 +107,18 @@ MainWindow::MainWindow(QWidget* parent, Layout layout)
 
   connect(job_, &LoadJob::progressed, this, &MainWindow::show_progress);
   connect(job_, &LoadJob::finished, this, &MainWindow::on_job_finished);
+  autosave_ = new SessionAutosave(
+      [this] {
+        return AutosaveSnapshot{document_->data(), view_state(), {}};
+      },
+      this);
+  connect(autosave_, &SessionAutosave::failed, this, [this](const QString& message) {
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000);
+  });
+  // QCoreApplication::exit (e.g. after a screenshot) is a clean exit too.
+  connect(qApp, &QCoreApplication::aboutToQuit, autosave_, [this] {
+    if (autosave_->active()) autosave_->finish();
+  });
   connect(session_, &SessionKeeper::state_changed, this, &MainWindow::update_title);
   connect(track_3d_, &Track3dView::settings_changed, this, &MainWindow::mark_modified);
   connect(plan_, &PlanView::settings_changed, this, &MainWindow::mark_modified);
@@ -173,6 +192,8 @@ void MainWindow::build_menus() {
     return action;
   };
   add(file, tr("&Open…"), QKeySequence::Open, &MainWindow::choose_and_open);
+  add(file, tr("Open &folder (phone recording)…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
+      &MainWindow::choose_and_open_folder);
   add(file, tr("&Import log…"), QKeySequence(Qt::CTRL | Qt::Key_I), &MainWindow::choose_and_import);
   add(file, tr("Open &demo dive"), QKeySequence(Qt::CTRL | Qt::Key_D), &MainWindow::open_demo);
   recent_ = new RecentFiles(file->addMenu(tr("Open &recent")), this);
@@ -235,13 +256,15 @@ void MainWindow::show_shortcuts() {
          "export track · Esc cancel loading"));
 }
 
-void MainWindow::open_path(const QString& path, const ProcessSettings& settings) {
+void MainWindow::open_path(const QString& path, const ProcessSettings& settings,
+                           std::size_t dive_number) {
   const std::filesystem::path file = to_path(path);
+  load_settings_ = settings;
   show_loading(tr("Opening %1").arg(QFileInfo(path).fileName()));
-  job_->start(path,
-              [file, settings](const std::atomic<bool>& cancel, const LoadJob::Progress& progress) {
-                return load_input(file, settings, progress, &cancel);
-              });
+  job_->start(path, [file, settings, dive_number](const std::atomic<bool>& cancel,
+                                                  const LoadJob::Progress& progress) {
+    return load_input(file, settings, progress, &cancel, dive_number);
+  });
 }
 
 void MainWindow::open_demo() {
@@ -274,6 +297,7 @@ void MainWindow::show_progress(double fraction, const QString& stage) {
 void MainWindow::on_job_finished(const LoadOutcome& outcome) {
   for (QWidget* w : std::initializer_list<QWidget*>{progress_label_, progress_, cancel_button_})
     w->hide();
+  const bool restored = std::exchange(restoring_, false);
   const QString& path = job_->path();
   const QString name = path.isEmpty() ? tr("the demo dive") : QFileInfo(path).fileName();
   if (outcome.cancelled) {
@@ -282,16 +306,23 @@ void MainWindow::on_job_finished(const LoadOutcome& outcome) {
     emit load_finished(false);
     return;
   }
+  if (!outcome.dive_choices.isEmpty()) {
+    ask_which_dive(path, outcome.dive_choices);
+    emit load_finished(false);
+    return;
+  }
   if (!outcome.error.isEmpty() || !outcome.data) {
     show_error(tr("Could not open %1").arg(name), outcome.error);
     emit load_finished(false);
     return;
   }
-  if (!path.isEmpty() && layout_ == Layout::restored) recent_->remember(path);
+  if (!path.isEmpty() && layout_ == Layout::restored && !restored) recent_->remember(path);
   const bool is_session = outcome.data->kind == InputKind::session;
   apply_loaded(outcome.data, outcome.views);
-  // Applying a session's saved view is not a change to it.
-  session_->opened(is_session ? path : QString());
+  // Applying a session's saved view is not a change to it; a restored autosave is unsaved work.
+  session_->opened(is_session && !restored ? path : QString());
+  if (restored) session_->mark_modified();
+  autosave_->input_changed();
   emit load_finished(true);
 }
 
@@ -321,6 +352,33 @@ void MainWindow::show_error(const QString& title, const QString& message) {
   error_dialog_ = box;
   box->open();
   statusBar()->showMessage(title, 8000);
+}
+
+void MainWindow::ask_which_dive(const QString& path, const QStringList& choices) {
+  if (dive_dialog_) dive_dialog_->close();
+  auto* dialog = new QInputDialog(this);
+  dialog->setObjectName("dive_choice_dialog");
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setWindowTitle(tr("Pick the dive"));
+  dialog->setLabelText(tr("%1 holds %2 dives. Which one should be opened?")
+                           .arg(QFileInfo(path).fileName())
+                           .arg(choices.size()));
+  dialog->setComboBoxItems(choices);
+  dialog->setComboBoxEditable(false);
+  dialog->setOption(QInputDialog::UseListViewForComboBoxItems);
+  connect(dialog, &QInputDialog::textValueSelected, this,
+          [this, path, choices](const QString& text) {
+            const auto index = choices.indexOf(text);
+            if (index >= 0) open_path(path, load_settings_, static_cast<std::size_t>(index) + 1);
+          });
+  dive_dialog_ = dialog;
+  dialog->open();
+  statusBar()->showMessage(tr("%1 holds several dives: pick one").arg(QFileInfo(path).fileName()),
+                           8000);
+}
+
+QInputDialog* MainWindow::dive_choice_dialog() const {
+  return dive_dialog_.data();
 }
 
 std::vector<QWidget*> MainWindow::view_widgets() const {
@@ -397,6 +455,14 @@ void MainWindow::choose_and_open() {
   open_path(path);
 }
 
+void MainWindow::choose_and_open_folder() {
+  const QString path = QFileDialog::getExistingDirectory(
+      this, tr("Open a phone recording (Sensor Logger or phyphox folder)"), last_directory());
+  if (path.isEmpty()) return;
+  remember_directory(path);
+  open_path(path);
+}
+
 void MainWindow::choose_and_import() {
   const QString path =
       QFileDialog::getOpenFileName(this, tr("Import a sensor log"), last_directory(),
@@ -464,6 +530,35 @@ void MainWindow::choose_and_export_pictures() {
 
 void MainWindow::mark_modified() {
   if (!document_->empty()) session_->mark_modified();
+  autosave_->changed();
+}
+
+void MainWindow::start_autosave() {
+  autosave_->start();
+}
+
+bool MainWindow::offer_restore(RestoreAnswer answer) {
+  const std::optional<QDateTime> written = autosave_->left_over();
+  if (!written) return false;
+  const QString when = written->toString("HH:mm");
+  bool accept = answer == RestoreAnswer::accept;
+  if (answer == RestoreAnswer::ask) {
+    accept = QMessageBox::question(
+                 this, tr("Restore the session?"),
+                 tr("DiveNav did not close cleanly; restore the session from %1?").arg(when),
+                 QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+  }
+  if (!accept) {
+    autosave_->set_aside_left_over();
+    return false;
+  }
+  std::printf("restoring the session autosaved at %s (%s)\n", when.toLocal8Bit().constData(),
+              autosave_->file_path().toLocal8Bit().constData());
+  std::fflush(stdout);
+  // Read into memory by the load job before the next autosave replaces the file.
+  restoring_ = true;
+  open_path(autosave_->file_path());
+  return true;
 }
 
 void MainWindow::update_title() {
@@ -479,9 +574,12 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
-  QSettings settings;
-  settings.setValue("geometry", saveGeometry());
-  settings.setValue("window_state", saveState());
+  if (layout_ == Layout::restored) {
+    QSettings settings;
+    settings.setValue("geometry", saveGeometry());
+    settings.setValue("window_state", saveState());
+  }
+  if (autosave_->active()) autosave_->finish();
   event->accept();
 }
 

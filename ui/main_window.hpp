@@ -13,6 +13,7 @@
 #include "models/prepared_views.hpp"
 #include "models/view_state.hpp"
 
+class QInputDialog;
 class QLabel;
 class QMessageBox;
 class QProgressBar;
@@ -32,6 +33,7 @@ class TimelineBar;
 class LoadJob;
 class RecentFiles;
 class SessionKeeper;
+class SessionAutosave;
 struct LoadOutcome;
 
 class MainWindow : public QMainWindow {
@@ -44,8 +46,10 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr, Layout layout = Layout::restored);
   ~MainWindow() override;
 
-  // Starts loading in the background (a log is processed with `settings`).
-  void open_path(const QString& path, const ProcessSettings& settings = {});
+  // Starts loading in the background (a log is processed with `settings`). `dive_number`
+  // (1-based) picks a dive of a file that holds several; 0 asks the user when there are several.
+  void open_path(const QString& path, const ProcessSettings& settings = {},
+                 std::size_t dive_number = 0);
   void open_demo();
   [[nodiscard]] bool busy() const;
   void cancel_loading();
@@ -56,6 +60,16 @@ class MainWindow : public QMainWindow {
   // Every view as a PNG in `directory` (the same pictures `divenav render` writes).
   void export_pictures_to(const QString& directory);
   [[nodiscard]] ViewState view_state() const;
+
+  // Autosaving of the session (issue 14); a window opened for a screenshot does not autosave.
+  void start_autosave();
+  [[nodiscard]] SessionAutosave* autosave() const { return autosave_; }
+  // At start: when the last run did not close cleanly, offers its autosaved session back
+  // ("DiveNav did not close cleanly; restore the session from HH:MM?"). `ask` shows the
+  // question, `accept` / `decline` answer it without one (tests, scripts). True when the
+  // restore was started (then nothing else should be opened).
+  enum class RestoreAnswer { ask, accept, decline };
+  bool offer_restore(RestoreAnswer answer);
 
   [[nodiscard]] DiveDocument* document() const { return document_; }
   [[nodiscard]] TimeCursor* time_cursor() const { return cursor_; }
@@ -71,6 +85,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] std::vector<QWidget*> view_widgets() const;
   // The last error dialog shown (null once closed), for tests.
   [[nodiscard]] QMessageBox* error_dialog() const;
+  // The "pick the dive" choice shown for a file of several dives (null once closed), for tests.
+  [[nodiscard]] QInputDialog* dive_choice_dialog() const;
 
  signals:
   void load_finished(bool succeeded);
@@ -87,12 +103,14 @@ class MainWindow : public QMainWindow {
   void show_progress(double fraction, const QString& stage);
   void apply_loaded(std::shared_ptr<DiveData> data, std::shared_ptr<const PreparedViews> views);
   void show_error(const QString& title, const QString& message);
+  void ask_which_dive(const QString& path, const QStringList& choices);
   void apply_view_state(const ViewState& state);
   void build_menus();
   void build_docks();
   void size_docks();
   void update_title();
   void choose_and_open();
+  void choose_and_open_folder();
   void choose_and_import();
   void save_session();
   void save_session_as();
@@ -116,9 +134,13 @@ class MainWindow : public QMainWindow {
   LoadJob* job_ = nullptr;
   RecentFiles* recent_ = nullptr;
   SessionKeeper* session_ = nullptr;
+  SessionAutosave* autosave_ = nullptr;
+  bool restoring_ = false;  // the load running is of the autosave left by a crash
   Layout layout_;
   bool docks_sized_ = false;  // restored from the settings, or sized at the first show
   QPointer<QMessageBox> error_dialog_;
+  QPointer<QInputDialog> dive_dialog_;
+  ProcessSettings load_settings_;  // of the load running, to reload with the dive picked
 };
 
 }  // namespace divenav::ui

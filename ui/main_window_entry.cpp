@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QFileInfo>
 #include <QImage>
+#include <QInputDialog>
 #include <QMessageBox>
 #include <QTimer>
 #include <cstdio>
@@ -28,6 +29,9 @@ struct WindowOptions {
   std::optional<std::string> file;
   std::optional<std::string> screenshot;
   std::optional<QSize> size;
+  std::size_t dive_number = 0;  // 0: ask when the file holds several
+  // How to answer the offer of a session autosaved by a run that did not close cleanly.
+  std::optional<MainWindow::RestoreAnswer> restore;
 };
 
 std::optional<QSize> parse_size(const std::string& text) {
@@ -56,6 +60,24 @@ WindowOptions parse_options(int argc, char** argv) {
     } else if (word == "--size") {
       options.size = parse_size(value());
       if (!options.size) throw std::invalid_argument("--size wants WIDTHxHEIGHT, e.g. 1280x800");
+    } else if (word == "--dive") {
+      const std::string& number = value();
+      char tail = 0;
+      unsigned long n = 0;
+      if (std::sscanf(number.c_str(), "%lu%c", &n, &tail) != 1 || n == 0)
+        throw std::invalid_argument("--dive wants a dive number from 1, not '" + number + "'");
+      options.dive_number = n;
+    } else if (word == "--restore") {
+      const std::string& answer = value();
+      if (answer == "ask") {
+        options.restore = MainWindow::RestoreAnswer::ask;
+      } else if (answer == "accept") {
+        options.restore = MainWindow::RestoreAnswer::accept;
+      } else if (answer == "decline") {
+        options.restore = MainWindow::RestoreAnswer::decline;
+      } else {
+        throw std::invalid_argument("--restore is ask, accept or decline, not '" + answer + "'");
+      }
     } else if (word.rfind("--", 0) == 0) {
       throw std::invalid_argument("unknown option " + word);
     } else if (options.file) {
@@ -82,7 +104,9 @@ void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
       const QMessageBox* error = window.error_dialog();
       std::cerr << "divenav: "
                 << (error ? (error->windowTitle() + ": " + error->text()).toStdString()
-                          : std::string("loading was cancelled"))
+                    : window.dive_choice_dialog()
+                        ? std::string("the file holds several dives: give --dive N")
+                        : std::string("loading was cancelled"))
                 << "\n";
       QCoreApplication::exit(1);
       return;
@@ -107,10 +131,11 @@ void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
       return;
     }
     std::printf(
-        "wrote %s (%dx%d): dive loaded %.1f s and every view drawn %.1f s after start; longest "
-        "GUI-thread stall %.0f ms (ending %.1f s after start)\n",
-        png_path.toLocal8Bit().constData(), image.width(), image.height(), loaded_ms / 1000.0,
-        drawn_s, stalls.longest_stall_ms(), stalls.longest_stall_end_ms() / 1000.0);
+        "wrote %s (%dx%d) of \"%s\": dive loaded %.1f s and every view drawn %.1f s after start; "
+        "longest GUI-thread stall %.0f ms (ending %.1f s after start)\n",
+        png_path.toLocal8Bit().constData(), image.width(), image.height(),
+        window.windowTitle().toLocal8Bit().constData(), loaded_ms / 1000.0, drawn_s,
+        stalls.longest_stall_ms(), stalls.longest_stall_end_ms() / 1000.0);
     std::fflush(stdout);
     QCoreApplication::exit(0);
   });
@@ -119,7 +144,7 @@ void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
 }  // namespace
 
 bool is_window_option(const std::string& word) {
-  return word == "--screenshot" || word == "--size";
+  return word == "--screenshot" || word == "--size" || word == "--dive" || word == "--restore";
 }
 
 int run_main_window(int argc, char** argv) {
@@ -142,9 +167,16 @@ int run_main_window(int argc, char** argv) {
     take_screenshot_when_drawn(
         window, stalls, QFileInfo(QString::fromStdString(*options.screenshot)).absoluteFilePath());
   }
+  // A screenshot leaves no trace and ignores a crashed session, unless --restore is given.
+  const bool keeps_session = !options.screenshot || options.restore;
+  if (keeps_session) window.start_autosave();
   window.show();
-  if (options.file) {
-    window.open_path(QFileInfo(QString::fromLocal8Bit(options.file->c_str())).absoluteFilePath());
+  if (keeps_session &&
+      window.offer_restore(options.restore.value_or(MainWindow::RestoreAnswer::ask))) {
+    // The restored session is what the user had open.
+  } else if (options.file) {
+    window.open_path(QFileInfo(QString::fromLocal8Bit(options.file->c_str())).absoluteFilePath(),
+                     {}, options.dive_number);
   } else {
     window.open_demo();
   }

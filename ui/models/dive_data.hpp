@@ -40,7 +40,9 @@ struct SignalSeries {
   std::vector<double> value;
 };
 
-enum class InputKind { none, demo, sensor_log, track_csv, session };
+// dive_log: a dive computer's or scooter's file (depth profile, fixes, maybe the device's own
+// route) with no IMU rows to dead-reckon.
+enum class InputKind { none, demo, sensor_log, track_csv, session, dive_log };
 
 // How a simulated demo dive was made, so a session can say (and redo) it.
 struct DemoRecipe {
@@ -54,6 +56,8 @@ struct DiveData {
   std::string title;                  // shown in the window title
   std::filesystem::path source_path;  // what the user opened (log, track.csv or session)
   std::filesystem::path input_path;   // the input (log or track.csv) the results come from
+  std::size_t dive_number = 1;        // which dive of a file that holds several (1-based)
+  std::string input_format;           // e.g. "suunto-json", "fit" (read_dive_file's word)
   std::optional<DemoRecipe> demo;     // set for the built-in demo dive
   ProcessSettings settings;           // how the log was processed
   Track track;
@@ -67,6 +71,7 @@ struct DiveData {
   std::vector<FastAscent> fast_ascents;  // faster than 10 m/min
   std::vector<std::string> notes;        // what could not be shown, and why
   std::optional<ViewState> saved_view;   // from a session
+  std::string plan_json;                 // the plan a session kept (divenav-plan JSON), or empty
 };
 
 }  // namespace divenav::ui

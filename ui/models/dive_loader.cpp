@@ -5,10 +5,13 @@
 #include <limits>
 
 #include "attitude/attitude_estimation.hpp"
+#include "formats/dive_file_reader.hpp"
+#include "formats/utc_time.hpp"
 #include "io/file_text.hpp"
 #include "io/input_error.hpp"
 #include "io/log_reader.hpp"
 #include "math/rotation.hpp"
+#include "models/dive_record_track.hpp"
 #include "models/session_file.hpp"
 #include "modes/mode_features.hpp"
 #include "pipeline/summary_reader.hpp"
@@ -189,32 +192,71 @@ std::string method_label(const std::string& name) {
   return name;
 }
 
-DiveData load_input(const std::filesystem::path& path, const ProcessSettings& settings,
-                    const LoadProgress& progress, const std::atomic<bool>* cancel) {
-  report(progress, 0.0, "reading " + path.filename().string());
-  const std::string text = read_file_text(path);
+SeveralDives::SeveralDives(const std::filesystem::path& path, std::vector<std::string> dive_labels)
+    : std::runtime_error(path.string() + " holds " + std::to_string(dive_labels.size()) +
+                         " dives: pick one"),
+      labels(std::move(dive_labels)) {}
+
+namespace {
+
+// A file read by read_dive_file: its IMU recording processed, or one of its dives shown as the
+// device recorded it (its own route, or the depth profile alone).
+DiveData dive_file_input(const std::filesystem::path& path, const ProcessSettings& settings,
+                         const LoadProgress& progress, const std::atomic<bool>* cancel,
+                         std::size_t dive_number) {
+  DiveFile file = read_dive_file(path);
   check_cancel(cancel);
+  if (!file.imu && file.dives.size() > 1 && dive_number == 0) {
+    std::vector<std::string> labels;
+    for (std::size_t k = 0; k < file.dives.size(); ++k)
+      labels.push_back(dive_label(file.dives[k], k + 1));
+    throw SeveralDives(path, std::move(labels));
+  }
+  const std::size_t number = std::max<std::size_t>(dive_number, 1);
   DiveData data;
-  switch (input_kind_of_text(text)) {
+  const std::string format = file.format;
+  std::vector<std::string> warnings = file.warnings;
+  if (file.imu) {
+    auto log = std::make_shared<SensorLog>(sensor_log_of(std::move(file), number));
+    report(progress, kReadShare, "processing");
+    data = dive_from_log(std::move(log), settings, progress, cancel);
+  } else {
+    const DiveRecord& dive = pick_dive(file, number);
+    data.kind = InputKind::dive_log;
+    data.settings = settings;
+    data.track = dive_record_track(dive, data.notes);
+  }
+  data.source_path = path;
+  data.input_path = std::filesystem::absolute(path);
+  data.dive_number = number;
+  data.input_format = format;
+  data.title = file_title(path) + (number > 1 ? " (dive " + std::to_string(number) + ")" : "");
+  data.truth = truth_beside(path);
+  for (std::string& warning : warnings) data.notes.push_back(std::move(warning));
+  return data;
+}
+
+}  // namespace
+
+DiveData load_input(const std::filesystem::path& path, const ProcessSettings& settings,
+                    const LoadProgress& progress, const std::atomic<bool>* cancel,
+                    std::size_t dive_number) {
+  report(progress, 0.0, "reading " + path.filename().string());
+  DiveData data;
+  // Sessions and tracks are DiveNav's own files; everything else is found by read_dive_file.
+  const std::string text =
+      std::filesystem::is_regular_file(path) ? read_file_text(path) : std::string();
+  check_cancel(cancel);
+  switch (text.empty() ? InputKind::none : input_kind_of_text(text)) {
     case InputKind::session:
       data = read_session_text(text, path, progress, cancel);
       break;
     case InputKind::track_csv:
       data = track_from_text(path, text);
       break;
-    case InputKind::none:
-      throw InputError(path.string(), 1, 1,
-                       "a JSON file that is not a DiveNav session (no \"divenav_session\" key)");
-    default: {
-      auto log = std::make_shared<SensorLog>(parse_sensor_log(text, path.string()));
-      report(progress, kReadShare, "processing");
-      data = dive_from_log(std::move(log), settings, progress, cancel);
-      data.source_path = path;
-      data.input_path = std::filesystem::absolute(path);
-      data.title = file_title(path);
-      data.truth = truth_beside(path);
+    default:
+      data = dive_file_input(path, settings, progress, cancel, dive_number);
       break;
-    }
   }
   check_cancel(cancel);
   report(progress, 0.97, "preparing views");

@@ -6,7 +6,9 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "models/dive_data.hpp"
 #include "modes/mode_features.hpp"
@@ -19,12 +21,24 @@ using LoadProgress = std::function<void(double fraction, const std::string& stag
 // header has east_m/north_m is a track, anything else is read as a sensor log.
 [[nodiscard]] InputKind input_kind_of_text(std::string_view text);
 
-// InputError (file, line, column) for anything that cannot be read or processed;
-// ProcessCancelled when cancelled.
+// Thrown by load_input when the file holds several dives and none was picked: the window asks
+// which one (one line per dive in `labels`) and loads again with its number.
+class SeveralDives : public std::runtime_error {
+ public:
+  SeveralDives(const std::filesystem::path& path, std::vector<std::string> dive_labels);
+  std::vector<std::string> labels;
+};
+
+// Any input DiveNav reads (docs/formats.md): a session, a track.csv, or through read_dive_file
+// every log format (native and x-io CSV, phone loggers, Suunto JSON, FIT, Subsurface, UDDF,
+// Seacraft). `dive_number` (1-based) picks one dive of a file that holds several; 0 means "ask":
+// SeveralDives is thrown when there is more than one. InputError (file, line, column) for
+// anything that cannot be read or processed; ProcessCancelled when cancelled.
 [[nodiscard]] DiveData load_input(const std::filesystem::path& path,
                                   const ProcessSettings& settings,
                                   const LoadProgress& progress = {},
-                                  const std::atomic<bool>* cancel = nullptr);
+                                  const std::atomic<bool>* cancel = nullptr,
+                                  std::size_t dive_number = 0);
 
 // The demo's simulated log and truth (deterministic in the recipe), before processing.
 struct DemoInputs {

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "formats/dive_file_reader.hpp"
 #include "io/input_error.hpp"
 #include "io/log_reader.hpp"
 #include "pipeline/summary_reader.hpp"
@@ -26,6 +27,8 @@ std::string kind_word(InputKind kind) {
       return "track";
     case InputKind::session:
       return "session";
+    case InputKind::dive_log:
+      return "divelog";
     case InputKind::none:
       break;
   }
@@ -33,11 +36,11 @@ std::string kind_word(InputKind kind) {
 }
 
 InputKind kind_from_word(const std::string& word, const std::string& source) {
-  for (const InputKind kind :
-       {InputKind::demo, InputKind::sensor_log, InputKind::track_csv, InputKind::none}) {
+  for (const InputKind kind : {InputKind::demo, InputKind::sensor_log, InputKind::track_csv,
+                               InputKind::dive_log, InputKind::none}) {
     if (kind_word(kind) == word) return kind;
   }
-  throw InputError(source, 0, 0, "unknown input kind '" + word + "' (demo, log, track)");
+  throw InputError(source, 0, 0, "unknown input kind '" + word + "' (demo, log, track, divelog)");
 }
 
 json settings_json(const ProcessSettings& s) {
@@ -144,7 +147,8 @@ void reattach_log(DiveData& data, const std::filesystem::path& session_path,
     return;
   }
   try {
-    data.log = std::make_shared<const SensorLog>(read_sensor_log(log_path));
+    // Any IMU format (phone loggers too), converted as when it was first opened.
+    data.log = std::make_shared<const SensorLog>(load_sensor_log(log_path, data.dive_number));
     data.input_path = std::filesystem::absolute(log_path);
     data.truth = truth_beside(log_path);
   } catch (const InputError& error) {
@@ -156,13 +160,15 @@ void reattach_log(DiveData& data, const std::filesystem::path& session_path,
 }  // namespace
 
 std::string session_json(const DiveData& data, const ViewState& view,
-                         const std::filesystem::path& session_path) {
+                         const std::filesystem::path& session_path, const SessionExtras& extras) {
   json input = {{"kind", kind_word(data.kind)}};
   if (data.kind == InputKind::demo && data.demo) {
     input["demo"] = {
         {"scenario", data.demo->scenario}, {"seed", data.demo->seed}, {"grade", data.demo->grade}};
   }
   const std::filesystem::path& input_path = data.input_path;
+  if (data.dive_number != 1) input["dive"] = data.dive_number;
+  if (!data.input_format.empty()) input["format"] = data.input_format;
   if (!input_path.empty()) {
     input["path"] = std::filesystem::absolute(input_path).string();
     input["relative_path"] =
@@ -170,22 +176,27 @@ std::string session_json(const DiveData& data, const ViewState& view,
             .lexically_relative(std::filesystem::absolute(session_path).parent_path())
             .string();
   }
-  json results = {{"track_csv", format_track_csv(data.track)}};
+  json results = json::object();
+  if (data.track.size()) results["track_csv"] = format_track_csv(data.track);
   if (data.summary && !data.summary_from_track_only) {
     results["summary"] = json::parse(summary_json(*data.summary));
   }
-  const json session = {{"divenav_session", kSessionFormatVersion},
-                        {"title", data.title},
-                        {"input", input},
-                        {"processing", settings_json(data.settings)},
-                        {"calibration", calibration_json(data)},
-                        {"view", view_json(view)},
-                        {"results", results}};
+  json session = {{"divenav_session", kSessionFormatVersion},
+                  {"title", data.title},
+                  {"input", input},
+                  {"processing", settings_json(data.settings)},
+                  {"calibration", calibration_json(data)},
+                  {"view", view_json(view)},
+                  {"results", results}};
+  const std::string& plan = extras.plan_json.empty() ? data.plan_json : extras.plan_json;
+  if (!plan.empty()) session["plan"] = json::parse(plan);
+  if (!extras.autosaved_utc.empty()) session["autosaved_utc"] = extras.autosaved_utc;
   return session.dump(1) + "\n";
 }
 
-void write_session(const std::filesystem::path& path, const DiveData& data, const ViewState& view) {
-  const std::string text = session_json(data, view, path);
+void write_session(const std::filesystem::path& path, const DiveData& data, const ViewState& view,
+                   const SessionExtras& extras) {
+  const std::string text = session_json(data, view, path, extras);
   QSaveFile file(QString::fromStdString(path.string()));
   if (!file.open(QIODevice::WriteOnly)) {
     throw std::runtime_error("cannot write " + path.string() + ": " +
@@ -221,13 +232,19 @@ DiveData read_session_text(std::string_view text, const std::filesystem::path& p
     const json& input = j.at("input");
     data.kind = kind_from_word(input.at("kind").get<std::string>(), source);
     data.title = j.value("title", path.filename().string());
+    data.dive_number = input.value("dive", std::size_t{1});
+    data.input_format = input.value("format", std::string());
     data.source_path = path;
     read_settings(j.value("processing", json::object()), j.value("calibration", json::object()),
                   data.settings);
     data.saved_view = read_view(j.value("view", json::object()));
     const json& results = j.at("results");
     if (progress) progress(0.2, "reading the saved track");
-    data.track = parse_track_csv(results.at("track_csv").get<std::string>(), source + " (track)");
+    // A session of a plan alone (nothing opened yet) has no track.
+    if (results.contains("track_csv") || data.kind != InputKind::none) {
+      data.track = parse_track_csv(results.at("track_csv").get<std::string>(), source + " (track)");
+    }
+    if (j.contains("plan")) data.plan_json = j.at("plan").dump(2) + "\n";
     if (results.contains("summary")) {
       data.summary = parse_summary_json(results.at("summary").dump(), source + " (summary)");
     }

@@ -16,12 +16,22 @@ namespace divenav::ui {
 
 inline constexpr int kSessionFormatVersion = 1;
 
+// What a session holds beyond the dive: the plan being edited (divenav-plan JSON text, read
+// back into DiveData::plan_json) and, for an autosave, when it was written.
+struct SessionExtras {
+  std::string plan_json;
+  std::string autosaved_utc;  // ISO 8601; empty for a session the user saved
+};
+
 // The session's text; `session_path` makes the input path relative too (for moved folders).
 [[nodiscard]] std::string session_json(const DiveData& data, const ViewState& view,
-                                       const std::filesystem::path& session_path);
+                                       const std::filesystem::path& session_path,
+                                       const SessionExtras& extras = {});
 
-// Throws std::runtime_error naming the file and the reason when it cannot be written.
-void write_session(const std::filesystem::path& path, const DiveData& data, const ViewState& view);
+// Atomic (QSaveFile). Throws std::runtime_error naming the file and the reason when it cannot
+// be written. Safe on a worker thread.
+void write_session(const std::filesystem::path& path, const DiveData& data, const ViewState& view,
+                   const SessionExtras& extras = {});
 
 // InputError (file, line, column) for a malformed session. The input log is read again for the
 // raw signals when it is still there (a note says so when it is not).

@@ -133,6 +133,7 @@ void paint_lat_lon_grid(QPainter& p, const PlanFrame& f, const LatLon& origin,
 
 void paint_ellipse(QPainter& p, const PlanFrame& f, const Eigen::Vector2d& centre,
                    const Eigen::Matrix2d& cov) {
+  if (!cov.allFinite()) return;  // a device's own route carries no uncertainty
   const ErrorEllipse e = ellipse_95(cov);
   p.save();
   p.translate(f.to_screen(centre));
@@ -287,9 +288,11 @@ std::vector<LegendEntry> legend_entries(const DiveData& data, const PlanStyle& s
   std::vector<LegendEntry> entries;
   entries.push_back({QObject::tr("reconstructed track"), 0, kTrack});
   if (data.truth) entries.push_back({QObject::tr("true track (simulator)"), 1, QColor(70, 70, 70)});
-  entries.push_back(
-      {QObject::tr("95% ellipse every %1").arg(text(format_clock(style.ellipse_spacing_s))), 2,
-       QColor(60, 110, 170)});
+  if (data.track.size() && data.track.cov_en_m2.front().allFinite()) {
+    entries.push_back(
+        {QObject::tr("95% ellipse every %1").arg(text(format_clock(style.ellipse_spacing_s))), 2,
+         QColor(60, 110, 170)});
+  }
   if (data.log && !data.log->fixes.empty() && data.track.origin) {
     entries.push_back({QObject::tr("surface GPS fix"), 3, QColor(255, 214, 0)});
   }

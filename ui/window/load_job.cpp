@@ -6,6 +6,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "io/input_error.hpp"
+#include "models/dive_loader.hpp"
 #include "models/view_preparation.hpp"
 
 namespace divenav::ui {
@@ -52,6 +53,9 @@ void LoadJob::start(const QString& path, LoadFunction load) {
       progress(0.98, "preparing views");
       outcome.views = prepare_views(*data, flag.get());
       outcome.data = std::move(data);
+    } catch (const SeveralDives& several) {
+      for (const std::string& label : several.labels)
+        outcome.dive_choices.push_back(QString::fromStdString(label));
     } catch (const ProcessCancelled&) {
       outcome.cancelled = true;
     } catch (const std::exception& error) {

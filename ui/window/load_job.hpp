@@ -6,6 +6,7 @@
 // swaps in what the job prepared.
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -24,6 +25,7 @@ struct LoadOutcome {
   std::shared_ptr<DiveData> data;
   std::shared_ptr<const PreparedViews> views;  // everything the views draw, ready
   QString error;                               // empty on success
+  QStringList dive_choices;  // the file holds several dives: one line each, to pick from
   bool cancelled = false;
 };
 
