@@ -9,11 +9,10 @@
 #include <optional>
 #include <string>
 
-#include "calib/device_profile.hpp"
-#include "calib/navigation_calibration.hpp"
 #include "command_registry.hpp"
 #include "io/file_text.hpp"
 #include "plan/plan_error.hpp"
+#include "plan/plan_inputs.hpp"
 #include "plan/plan_outcome.hpp"
 #include "plan/plan_rehearsal.hpp"
 #include "track/track_io.hpp"
@@ -52,29 +51,6 @@ void declare(CLI::App& app, PlanOptions& o) {
   app.add_option("--seed", o.rehearsal.seed, "rehearsal: simulator seed");
   app.add_option("--grade", o.rehearsal.grade, "rehearsal: simulated sensor grade")
       ->check(CLI::IsMember({"ideal", "phone", "mems-good"}));
-}
-
-// The compass error a device profile leaves: what its magnetometer fit's standard errors allow.
-std::optional<double> device_heading_sigma_deg(const std::filesystem::path& path,
-                                               std::vector<std::string>& notes) {
-  const DeviceCalibration c = load_device_profile(path);
-  if (!c.estimated.mag_hard_iron) {
-    notes.push_back(path.string() +
-                    ": the device profile has no magnetometer calibration; its compass error "
-                    "is unknown and left out of the ellipses");
-    return std::nullopt;
-  }
-  return compass_heading_sigma_deg(c.report.mag, c.estimated.mag_soft_iron);
-}
-
-PlanInputs plan_inputs(const DivePlan& plan, const PlanOptions& o,
-                       std::vector<std::string>& notes) {
-  PlanInputs inputs;
-  const auto device = o.device ? o.device : plan.device_profile;
-  if (device) inputs.device_heading_sigma_deg = device_heading_sigma_deg(*device, notes);
-  const auto diver = o.diver ? o.diver : plan.diver_profile;
-  if (diver) inputs.diver = load_diver_profile(*diver);
-  return inputs;
 }
 
 void print_summary(const DivePlan& plan, const PlanOutcome& o) {
@@ -142,7 +118,7 @@ int run_plan(const PlanOptions& o) {
   const std::string text = read_file_text(o.plan);
   const DivePlan plan = parse_dive_plan(text, o.plan.string(), o.plan.parent_path());
   std::vector<std::string> notes;
-  const PlanInputs inputs = plan_inputs(plan, o, notes);
+  const PlanInputs inputs = plan_inputs(plan, o.device, o.diver, notes);
   PlanOutcome outcome;
   try {
     outcome = evaluate_plan(plan, inputs);

@@ -20,19 +20,22 @@ namespace {
 using divenav::cli::kUsageError;
 
 void print_help() {
-  std::cout << "DiveNav — reconstruct a diver's 3-D track from an inertial log.\n\n"
-               "usage: divenav [FILE]            open the window (on the demo dive without FILE)\n"
-               "       divenav [FILE] [--dive N]  open any log, dive-computer or scooter file;\n"
-               "                                 N picks one dive of a file that holds several\n"
-               "       divenav [FILE] --screenshot PNG [--size WxH]\n"
-               "                                 save the window once every view has drawn\n"
-               "       divenav [FILE] --restore ask|accept|decline\n"
-               "                                 answer the offer of a session autosaved by a\n"
-               "                                 run that did not close cleanly (state folder:\n"
-               "                                 $DIVENAV_STATE_DIR or ~/.local/share/DiveNav)\n"
-               "       divenav COMMAND [ARGS]    run headless\n"
-               "       divenav --version         print the version and the git commit\n\n"
-               "commands:\n";
+  std::cout
+      << "DiveNav — reconstruct a diver's 3-D track from an inertial log.\n\n"
+         "usage: divenav [FILE]            open the window (on the demo dive without FILE)\n"
+         "       divenav [FILE] [--dive N]  open any log, dive-computer or scooter file;\n"
+         "                                 N picks one dive of a file that holds several\n"
+         "       divenav [FILE] --screenshot PNG [--size WxH]\n"
+         "                                 save the window once every view has drawn\n"
+         "       divenav [FILE] --plan PLAN.json\n"
+         "                                 planning mode on a divenav-plan (drawn over FILE)\n"
+         "       divenav [FILE] --restore ask|accept|decline\n"
+         "                                 answer the offer of a session autosaved by a\n"
+         "                                 run that did not close cleanly (state folder:\n"
+         "                                 $DIVENAV_STATE_DIR or ~/.local/share/DiveNav)\n"
+         "       divenav COMMAND [ARGS]    run headless\n"
+         "       divenav --version         print the version and the git commit\n\n"
+         "commands:\n";
   for (const auto& [name, command] : divenav::cli::command_table()) {
     std::cout << fmt::format("  {:<22} {}\n", name, command.summary);
   }

@@ -21,6 +21,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <utility>
 
 #include "dialogs/import_dialog.hpp"
@@ -35,6 +36,7 @@
 #include "views/curve_chart_view.hpp"
 #include "views/depth_profile_view.hpp"
 #include "views/heading_comparison_view.hpp"
+#include "views/plan_editor.hpp"
 #include "views/plan_view.hpp"
 #include "views/signals_view.hpp"
 #include "views/summary_panel.hpp"
@@ -42,6 +44,7 @@
 #include "views/track_3d_view.hpp"
 #include "vtk/vtk_view_widget.hpp"
 #include "window/load_job.hpp"
+#include "window/plan_document.hpp"
 #include "window/recent_files.hpp"
 #include "window/session_autosave.hpp"
 #include "window/session_keeper.hpp"
@@ -77,6 +80,7 @@ MainWindow::MainWindow(QWidget* parent, Layout layout)
       cursor_(new TimeCursor(this)),
       job_(new LoadJob(this)),
       session_(new SessionKeeper(this)),
+      plan_document_(new PlanDocument(this)),
       layout_(layout) {
   setObjectName("main_window");
   setAcceptDrops(true);
@@ -120,6 +124,14 @@ MainWindow::MainWindow(QWidget* parent, Layout layout)
     if (autosave_->active()) autosave_->finish();
   });
   connect(session_, &SessionKeeper::state_changed, this, &MainWindow::update_title);
+  // The plan is compared with whatever dive is open, and drawn on the plan view.
+  connect(document_, &DiveDocument::changed, this,
+          [this] { plan_document_->set_dive(document_->data()); });
+  connect(plan_document_, &PlanDocument::evaluated, this, &MainWindow::show_plan_overlay);
+  connect(plan_document_, &PlanDocument::changed, this, [this] {
+    autosave_->changed();
+    update_title();
+  });
   connect(track_3d_, &Track3dView::settings_changed, this, &MainWindow::mark_modified);
   connect(plan_, &PlanView::settings_changed, this, &MainWindow::mark_modified);
   build_menus();
@@ -156,6 +168,10 @@ void MainWindow::build_docks() {
   QDockWidget* heading =
       dock(heading_, tr("Kalman comparison (heading)"), "heading_dock", Qt::BottomDockWidgetArea);
   QDockWidget* signal = dock(signals_, tr("Signals"), "signals_dock", Qt::BottomDockWidgetArea);
+  plan_editor_ = new PlanEditor(plan_document_, this);
+  QDockWidget* planner =
+      dock(plan_editor_, tr("Planner (divenav-plan)"), "planner_dock", Qt::LeftDockWidgetArea);
+  planner->hide();
   splitDockWidget(plan, summary, Qt::Vertical);
   tabifyDockWidget(depth, heading);
   tabifyDockWidget(heading, signal);
@@ -172,6 +188,16 @@ void MainWindow::size_docks() {
   resizeDocks({depth}, {static_cast<int>(0.32 * height())}, Qt::Vertical);
   const int column = static_cast<int>(0.62 * height());
   resizeDocks({plan, summary}, {column * 3 / 5, column * 2 / 5}, Qt::Vertical);
+  size_planner();
+}
+
+void MainWindow::size_planner() {
+  // The editor and its slate need room: the 3-D view and the charts below give it.
+  auto* planner = findChild<QDockWidget*>("planner_dock");
+  if (!planner->isVisible()) return;
+  resizeDocks({planner}, {static_cast<int>(0.45 * width())}, Qt::Horizontal);
+  resizeDocks({findChild<QDockWidget*>("depth_dock")}, {static_cast<int>(0.22 * height())},
+              Qt::Vertical);
 }
 
 void MainWindow::showEvent(QShowEvent* event) {
@@ -203,6 +229,12 @@ void MainWindow::build_menus() {
   add(file, tr("&Save session"), QKeySequence::Save, &MainWindow::save_session);
   add(file, tr("Save session &as…"), QKeySequence::SaveAs, &MainWindow::save_session_as);
   file->addSeparator();
+  add(file, tr("&New plan"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_N), &MainWindow::new_plan);
+  add(file, tr("Open p&lan…"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O),
+      &MainWindow::choose_and_open_plan);
+  add(file, tr("Save pla&n"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S), &MainWindow::save_plan);
+  add(file, tr("Save plan as…"), QKeySequence(), &MainWindow::save_plan_as);
+  file->addSeparator();
   add(file, tr("&Export track…"), QKeySequence(Qt::CTRL | Qt::Key_E),
       &MainWindow::choose_and_export_track);
   add(file, tr("Export &pictures…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
@@ -228,6 +260,10 @@ void MainWindow::build_menus() {
       [this] { cursor_->set_time_s(cursor_->end_s()); });
   add(view, tr("&Reset 3-D view"), QKeySequence(Qt::CTRL | Qt::Key_R),
       [this] { track_3d_->reset_view(); });
+  QAction* planning = add(view, tr("P&lanning mode"), QKeySequence(Qt::CTRL | Qt::Key_P), [this] {
+    set_planning_mode(!findChild<QDockWidget*>("planner_dock")->isVisible());
+  });
+  planning->setObjectName("planning_mode_action");
   view->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
 
@@ -322,6 +358,10 @@ void MainWindow::on_job_finished(const LoadOutcome& outcome) {
   // Applying a session's saved view is not a change to it; a restored autosave is unsaved work.
   session_->opened(is_session && !restored ? path : QString());
   if (restored) session_->mark_modified();
+  if (!outcome.data->plan_json.empty()) {
+    plan_document_->restore_text(outcome.data->plan_json);
+    set_planning_mode(true);
+  }
   autosave_->input_changed();
   emit load_finished(true);
 }
@@ -417,7 +457,7 @@ void MainWindow::apply_view_state(const ViewState& state) {
 }
 
 void MainWindow::save_session_to(const QString& path) {
-  session_->save_to(path, *document_->data(), view_state());
+  session_->save_to(path, *document_->data(), view_state(), session_extras());
   recent_->remember(path);
   statusBar()->showMessage(tr("Session saved to %1").arg(path), 8000);
 }
@@ -531,6 +571,84 @@ void MainWindow::choose_and_export_pictures() {
 void MainWindow::mark_modified() {
   if (!document_->empty()) session_->mark_modified();
   autosave_->changed();
+}
+
+void MainWindow::set_planning_mode(bool on) {
+  auto* planner = findChild<QDockWidget*>("planner_dock");
+  const bool was_visible = planner->isVisible();
+  planner->setVisible(on);
+  // A mode: the 3-D view gives its room to the editor and the plan view, and comes back after.
+  track_3d_->setVisible(!on);
+  if (!on) return;
+  findChild<QDockWidget*>("plan_dock")->raise();
+  // Once the dock is laid out (and after the first show's own sizing).
+  if (!was_visible) QTimer::singleShot(0, this, &MainWindow::size_planner);
+  if (!plan_document_->has_plan() && !plan_document_->busy()) new_plan();
+}
+
+void MainWindow::new_plan() {
+  plan_editor_->show_plan(PlanEditor::starter_plan());
+  plan_document_->set_plan(PlanEditor::starter_plan());
+  set_planning_mode(true);
+}
+
+void MainWindow::open_plan(const QString& path) {
+  plan_document_->open(path);
+  set_planning_mode(true);
+}
+
+void MainWindow::save_plan_to(const QString& path) {
+  plan_document_->save_to(path);
+  statusBar()->showMessage(tr("Plan saved to %1").arg(path), 8000);
+}
+
+void MainWindow::choose_and_open_plan() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a dive plan"), last_directory(),
+                                                    tr("DiveNav plans (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  remember_directory(path);
+  open_plan(path);
+}
+
+void MainWindow::save_plan() {
+  if (plan_document_->path().isEmpty()) {
+    save_plan_as();
+    return;
+  }
+  try {
+    save_plan_to(plan_document_->path());
+  } catch (const std::exception& error) {
+    show_error(tr("Could not save the plan"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::save_plan_as() {
+  if (!plan_document_->has_plan()) return;
+  QString path = QFileDialog::getSaveFileName(this, tr("Save plan"), last_directory(),
+                                              tr("DiveNav plans (*.json)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".json";
+  remember_directory(path);
+  try {
+    save_plan_to(path);
+  } catch (const std::exception& error) {
+    show_error(tr("Could not save the plan"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::show_plan_overlay() {
+  const Track* track = document_->empty() ? nullptr : &document_->track();
+  const auto overlay = plan_overlay(plan_document_->evaluation(), track);
+  plan_->canvas()->set_plan_overlay(overlay ? std::make_shared<const PlanOverlay>(*overlay)
+                                            : nullptr);
+}
+
+SessionExtras MainWindow::session_extras() const {
+  SessionExtras extras;
+  // Only a plan that is JSON: an unreadable file opened as a plan is not kept in sessions.
+  if (plan_document_->has_plan() && nlohmann::json::accept(plan_document_->text()))
+    extras.plan_json = plan_document_->text();
+  return extras;
 }
 
 void MainWindow::start_autosave() {

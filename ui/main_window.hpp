@@ -11,6 +11,7 @@
 
 #include "models/dive_data.hpp"
 #include "models/prepared_views.hpp"
+#include "models/session_file.hpp"
 #include "models/view_state.hpp"
 
 class QInputDialog;
@@ -34,6 +35,8 @@ class LoadJob;
 class RecentFiles;
 class SessionKeeper;
 class SessionAutosave;
+class PlanDocument;
+class PlanEditor;
 struct LoadOutcome;
 
 class MainWindow : public QMainWindow {
@@ -80,6 +83,16 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] SignalsView* signals_view() const { return signals_; }
   [[nodiscard]] SummaryPanel* summary_panel() const { return summary_; }
   [[nodiscard]] TimelineBar* timeline() const { return timeline_; }
+  [[nodiscard]] PlanDocument* plan_document() const { return plan_document_; }
+  [[nodiscard]] PlanEditor* plan_editor() const { return plan_editor_; }
+
+  // Planning mode (issue 13): the plan editor beside the plan view, which draws the plan.
+  void set_planning_mode(bool on);
+  void new_plan();
+  // Reads and evaluates a divenav-plan in the background, and shows the planning mode.
+  void open_plan(const QString& path);
+  // Throws std::runtime_error naming the file when it cannot be written.
+  void save_plan_to(const QString& path);
   // Every widget that draws a view (the charts' viewports, the 3-D GL widget), e.g. to wait
   // until all have drawn.
   [[nodiscard]] std::vector<QWidget*> view_widgets() const;
@@ -108,6 +121,7 @@ class MainWindow : public QMainWindow {
   void build_menus();
   void build_docks();
   void size_docks();
+  void size_planner();
   void update_title();
   void choose_and_open();
   void choose_and_open_folder();
@@ -118,6 +132,11 @@ class MainWindow : public QMainWindow {
   void choose_and_export_pictures();
   void show_shortcuts();
   void mark_modified();
+  void choose_and_open_plan();
+  void save_plan();
+  void save_plan_as();
+  void show_plan_overlay();
+  [[nodiscard]] SessionExtras session_extras() const;
 
   DiveDocument* document_;
   TimeCursor* cursor_;
@@ -135,6 +154,8 @@ class MainWindow : public QMainWindow {
   RecentFiles* recent_ = nullptr;
   SessionKeeper* session_ = nullptr;
   SessionAutosave* autosave_ = nullptr;
+  PlanDocument* plan_document_ = nullptr;
+  PlanEditor* plan_editor_ = nullptr;
   bool restoring_ = false;  // the load running is of the autosave left by a crash
   Layout layout_;
   bool docks_sized_ = false;  // restored from the settings, or sized at the first show

@@ -1,6 +1,7 @@
 #include "main_window_entry.hpp"
 
 #include <QApplication>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QImage>
 #include <QInputDialog>
@@ -16,6 +17,7 @@
 #include "app_setup.hpp"
 #include "main_window.hpp"
 #include "window/draw_watch.hpp"
+#include "window/plan_document.hpp"
 #include "window/stall_watch.hpp"
 
 namespace divenav::ui {
@@ -32,6 +34,7 @@ struct WindowOptions {
   std::size_t dive_number = 0;  // 0: ask when the file holds several
   // How to answer the offer of a session autosaved by a run that did not close cleanly.
   std::optional<MainWindow::RestoreAnswer> restore;
+  std::optional<std::string> plan;  // a divenav-plan to open in the planning mode
 };
 
 std::optional<QSize> parse_size(const std::string& text) {
@@ -67,6 +70,10 @@ WindowOptions parse_options(int argc, char** argv) {
       if (std::sscanf(number.c_str(), "%lu%c", &n, &tail) != 1 || n == 0)
         throw std::invalid_argument("--dive wants a dive number from 1, not '" + number + "'");
       options.dive_number = n;
+    } else if (word == "--plan") {
+      options.plan = value();
+      if (!std::filesystem::exists(*options.plan))
+        throw std::invalid_argument("--plan: there is no file " + *options.plan);
     } else if (word == "--restore") {
       const std::string& answer = value();
       if (answer == "ask") {
@@ -90,6 +97,35 @@ WindowOptions parse_options(int argc, char** argv) {
     }
   }
   return options;
+}
+
+// Saves the window (after a plan still being evaluated, and a moment for the views to repaint)
+// and quits with the exit code.
+void save_window_and_quit(MainWindow& window, const StallWatch& stalls, const QString& png_path,
+                          double loaded_s) {
+  const double drawn_s = stalls.elapsed_ms() / 1000.0;
+  if (window.plan_document()->busy()) {
+    QEventLoop wait;
+    QObject::connect(window.plan_document(), &PlanDocument::evaluated, &wait, &QEventLoop::quit);
+    wait.exec();
+  }
+  QEventLoop settle;
+  QTimer::singleShot(300, &settle, &QEventLoop::quit);
+  settle.exec();
+  const QImage image = window.grab().toImage();
+  if (image.isNull() || !image.save(png_path, "PNG")) {
+    std::cerr << "divenav: could not write " << png_path.toStdString() << "\n";
+    QCoreApplication::exit(1);
+    return;
+  }
+  std::printf(
+      "wrote %s (%dx%d) of \"%s\": dive loaded %.1f s and every view drawn %.1f s after start; "
+      "longest GUI-thread stall %.0f ms (ending %.1f s after start)\n",
+      png_path.toLocal8Bit().constData(), image.width(), image.height(),
+      window.windowTitle().toLocal8Bit().constData(), loaded_s, drawn_s, stalls.longest_stall_ms(),
+      stalls.longest_stall_end_ms() / 1000.0);
+  std::fflush(stdout);
+  QCoreApplication::exit(0);
 }
 
 // Saves the window once every view has drawn the loaded dive, then quits with the exit code.
@@ -123,28 +159,21 @@ void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
   });
   QObject::connect(watch, &DrawWatch::drawn, &window, [&, deadline, png_path] {
     deadline->stop();
-    const double drawn_s = stalls.elapsed_ms() / 1000.0;
-    const QImage image = window.grab().toImage();
-    if (image.isNull() || !image.save(png_path, "PNG")) {
-      std::cerr << "divenav: could not write " << png_path.toStdString() << "\n";
-      QCoreApplication::exit(1);
-      return;
-    }
-    std::printf(
-        "wrote %s (%dx%d) of \"%s\": dive loaded %.1f s and every view drawn %.1f s after start; "
-        "longest GUI-thread stall %.0f ms (ending %.1f s after start)\n",
-        png_path.toLocal8Bit().constData(), image.width(), image.height(),
-        window.windowTitle().toLocal8Bit().constData(), loaded_ms / 1000.0, drawn_s,
-        stalls.longest_stall_ms(), stalls.longest_stall_end_ms() / 1000.0);
-    std::fflush(stdout);
-    QCoreApplication::exit(0);
+    save_window_and_quit(window, stalls, png_path, loaded_ms / 1000.0);
   });
+}
+
+// A plan alone (no dive): saved once the planner has evaluated it.
+void take_plan_screenshot(MainWindow& window, const StallWatch& stalls, const QString& png_path) {
+  QObject::connect(window.plan_document(), &PlanDocument::evaluated, &window,
+                   [&, png_path] { save_window_and_quit(window, stalls, png_path, 0.0); });
 }
 
 }  // namespace
 
 bool is_window_option(const std::string& word) {
-  return word == "--screenshot" || word == "--size" || word == "--dive" || word == "--restore";
+  return word == "--screenshot" || word == "--size" || word == "--dive" || word == "--restore" ||
+         word == "--plan";
 }
 
 int run_main_window(int argc, char** argv) {
@@ -163,9 +192,15 @@ int run_main_window(int argc, char** argv) {
   MainWindow window(nullptr,
                     options.screenshot ? MainWindow::Layout::fresh : MainWindow::Layout::restored);
   if (options.size) window.resize(*options.size);
+  // With a plan and no file, the planning mode opens on the plan alone (no demo dive).
+  const bool plan_only = options.plan && !options.file;
   if (options.screenshot) {
-    take_screenshot_when_drawn(
-        window, stalls, QFileInfo(QString::fromStdString(*options.screenshot)).absoluteFilePath());
+    const QString png = QFileInfo(QString::fromStdString(*options.screenshot)).absoluteFilePath();
+    if (plan_only) {
+      take_plan_screenshot(window, stalls, png);
+    } else {
+      take_screenshot_when_drawn(window, stalls, png);
+    }
   }
   // A screenshot leaves no trace and ignores a crashed session, unless --restore is given.
   const bool keeps_session = !options.screenshot || options.restore;
@@ -174,12 +209,16 @@ int run_main_window(int argc, char** argv) {
   if (keeps_session &&
       window.offer_restore(options.restore.value_or(MainWindow::RestoreAnswer::ask))) {
     // The restored session is what the user had open.
+  } else if (plan_only) {
+    // Nothing to load: the plan is opened below.
   } else if (options.file) {
     window.open_path(QFileInfo(QString::fromLocal8Bit(options.file->c_str())).absoluteFilePath(),
                      {}, options.dive_number);
   } else {
     window.open_demo();
   }
+  if (options.plan)
+    window.open_plan(QFileInfo(QString::fromStdString(*options.plan)).absoluteFilePath());
   return application.exec();
 }
 

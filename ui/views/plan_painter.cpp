@@ -26,6 +26,8 @@ const QColor kInk(40, 44, 52);
 const QColor kGrid(200, 210, 220);
 const QColor kTrack(25, 55, 110);
 const QColor kGridLabel(90, 100, 112);
+const QColor kPlanned(214, 110, 0);  // the plan: orange, apart from the track's blue
+const QColor kDrift(190, 30, 45);
 
 QString text(const std::string& s) {
   return QString::fromStdString(s);
@@ -201,6 +203,39 @@ void paint_marker(QPainter& p, const QPointF& at, Rgb colour, const QString& lab
   labels.push_back({label, font, qt_colour(colour), around(at, text_box(font, label).size(), 9)});
 }
 
+// The planned legs (dashed), each turn point's 95 % ellipse and number, and over a dive the
+// drift from each planned turn point to where the reconstruction was at the planned time.
+void paint_planned_route(QPainter& p, const PlanFrame& f, const PlanOverlay& plan,
+                         std::vector<PendingLabel>& labels) {
+  p.setPen(QPen(QColor(kPlanned.red(), kPlanned.green(), kPlanned.blue(), 170), 1.2));
+  p.setBrush(QColor(kPlanned.red(), kPlanned.green(), kPlanned.blue(), 30));
+  for (const PlanOverlayLeg& leg : plan.legs)
+    paint_ellipse(p, f, leg.ellipse_centre_en_m, leg.ellipse_cov_m2);
+  p.setBrush(Qt::NoBrush);
+  p.setPen(QPen(kPlanned, 2.0, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin));
+  for (const PlanOverlayLeg& leg : plan.legs)
+    p.drawLine(f.to_screen(leg.start_en_m), f.to_screen(leg.end_en_m));
+  const QFont font = small_font(p, 8, QFont::Bold);
+  for (std::size_t k = 0; k < plan.legs.size(); ++k) {
+    const PlanOverlayLeg& leg = plan.legs[k];
+    const QPointF end = f.to_screen(leg.end_en_m);
+    if (leg.reconstructed_end_en_m) {
+      const QPointF reached = f.to_screen(*leg.reconstructed_end_en_m);
+      p.setPen(QPen(kDrift, 1.6));
+      p.drawLine(end, reached);
+      p.setBrush(kDrift);
+      p.drawEllipse(reached, 3.0, 3.0);
+      p.setBrush(Qt::NoBrush);
+    }
+    p.setPen(QPen(Qt::white, 1.2));
+    p.setBrush(kPlanned);
+    p.drawRect(QRectF(end - QPointF(4, 4), QSizeF(8, 8)));
+    p.setBrush(Qt::NoBrush);
+    const QString label = QString::number(k + 1);
+    labels.push_back({label, font, kPlanned, around(end, text_box(font, label).size(), 7)});
+  }
+}
+
 void paint_fixes(QPainter& p, const PlanFrame& f, const DiveData& data,
                  std::vector<PendingLabel>& labels) {
   if (!data.log || !data.track.origin) return;
@@ -286,7 +321,7 @@ struct LegendEntry {
 
 std::vector<LegendEntry> legend_entries(const DiveData& data, const PlanStyle& style) {
   std::vector<LegendEntry> entries;
-  entries.push_back({QObject::tr("reconstructed track"), 0, kTrack});
+  if (data.track.size()) entries.push_back({QObject::tr("reconstructed track"), 0, kTrack});
   if (data.truth) entries.push_back({QObject::tr("true track (simulator)"), 1, QColor(70, 70, 70)});
   if (data.track.size() && data.track.cov_en_m2.front().allFinite()) {
     entries.push_back(
@@ -295,6 +330,11 @@ std::vector<LegendEntry> legend_entries(const DiveData& data, const PlanStyle& s
   }
   if (data.log && !data.log->fixes.empty() && data.track.origin) {
     entries.push_back({QObject::tr("surface GPS fix"), 3, QColor(255, 214, 0)});
+  }
+  if (style.plan) {
+    entries.push_back({QObject::tr("plan, 95% ellipse at each turn"), 4, kPlanned});
+    if (style.plan->over_dive)
+      entries.push_back({QObject::tr("drift at the planned turn time"), 5, kDrift});
   }
   return entries;
 }
@@ -345,6 +385,14 @@ void paint_legend(QPainter& p, const QRectF& strip, const DiveData& data, const 
         break;
       case 1:
         p.setPen(QPen(e.colour, 1.3, Qt::DashLine));
+        p.drawLine(icon, icon + QPointF(20, 0));
+        break;
+      case 4:
+        p.setPen(QPen(e.colour, 2.0, Qt::DashLine));
+        p.drawLine(icon, icon + QPointF(20, 0));
+        break;
+      case 5:
+        p.setPen(QPen(e.colour, 1.6));
         p.drawLine(icon, icon + QPointF(20, 0));
         break;
       case 2:
@@ -400,13 +448,34 @@ PlanLayout plan_layout(const QRectF& rect, const DiveData& data, const PlanStyle
   const std::vector<LegendEntry> entries = legend_entries(data, style);
   const QRectF strip(rect.topLeft(), QSizeF(rect.width(), 1000.0));
   const std::vector<QRectF> boxes = flow_legend(entries, legend_font(font), strip);
-  const double height = data.track.size() == 0 || boxes.empty()
+  const double height = (data.track.size() == 0 && !style.plan) || boxes.empty()
                             ? 0.0
                             : boxes.back().bottom() - rect.top() + kLegendPadding_px;
   PlanLayout layout;
   layout.legend = QRectF(rect.topLeft(), QSizeF(rect.width(), height));
   layout.map = QRectF(rect.left(), rect.top() + height, rect.width(), rect.height() - height);
   return layout;
+}
+
+PlanExtent extent_with_plan(const PlanExtent& track_extent, bool has_track,
+                            const PlanOverlay& plan) {
+  PlanExtent out = track_extent;
+  bool first = !has_track;
+  for (const PlanOverlayLeg& leg : plan.legs) {
+    for (const Eigen::Vector2d& at : {leg.start_en_m, leg.end_en_m}) {
+      out.low_en_m = first ? at : Eigen::Vector2d(out.low_en_m.cwiseMin(at));
+      out.high_en_m = first ? at : Eigen::Vector2d(out.high_en_m.cwiseMax(at));
+      first = false;
+    }
+    // The plan's ellipses are what the planning mode is about: all of each is kept in the fit.
+    if (leg.ellipse_cov_m2.allFinite()) {
+      const double r = ellipse_95(leg.ellipse_cov_m2).semi_major_m;
+      out.low_en_m = out.low_en_m.cwiseMin(leg.ellipse_centre_en_m - Eigen::Vector2d::Constant(r));
+      out.high_en_m =
+          out.high_en_m.cwiseMax(leg.ellipse_centre_en_m + Eigen::Vector2d::Constant(r));
+    }
+  }
+  return out;
 }
 
 PlanFrame fit_plan_frame(const PlanExtent& extent, const QRectF& map) {
@@ -435,7 +504,7 @@ std::vector<QRectF> paint_plan(QPainter& p, const PlanLayout& layout, const Plan
   p.save();
   p.setRenderHint(QPainter::Antialiasing, true);
   const Track& track = data.track;
-  if (track.size() == 0) {
+  if (track.size() == 0 && !style.plan) {
     p.fillRect(layout.legend.united(f.rect), QColor(246, 250, 253));
     p.setPen(kInk);
     p.drawText(f.rect, Qt::AlignCenter, QObject::tr("No dive loaded."));
@@ -463,16 +532,20 @@ std::vector<QRectF> paint_plan(QPainter& p, const PlanLayout& layout, const Plan
   drawn << paint_path(p, f, track, QPen(kTrack, 2.2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin),
                       0.5);
   std::vector<PendingLabel> mark_labels;
-  paint_fixes(p, f, data, mark_labels);
-  paint_marker(p, f.to_screen(en_of(track, 0)), entry_colour(), QObject::tr("Entry"), mark_labels);
-  paint_marker(p, f.to_screen(en_of(track, track.size() - 1)), exit_colour(), QObject::tr("Exit"),
-               mark_labels);
-  paint_cursor(p, f, track, cursor_t_s);
+  if (style.plan) paint_planned_route(p, f, *style.plan, mark_labels);
+  if (track.size()) {
+    paint_fixes(p, f, data, mark_labels);
+    paint_marker(p, f.to_screen(en_of(track, 0)), entry_colour(), QObject::tr("Entry"),
+                 mark_labels);
+    paint_marker(p, f.to_screen(en_of(track, track.size() - 1)), exit_colour(), QObject::tr("Exit"),
+                 mark_labels);
+    paint_cursor(p, f, track, cursor_t_s);
+  }
 
   LabelPlacer placer(f.rect);
   placer.reserve(paint_scale_bar(p, f, texts));
   placer.reserve(paint_north_arrow(p, f, texts));
-  if (style.lat_lon_grid && !track.origin) {
+  if (style.lat_lon_grid && !track.origin && track.size()) {
     p.setPen(QColor(160, 40, 30));
     p.setFont(small_font(p, 9));
     const QRectF area = f.rect.adjusted(8, 8, -40, -44);

@@ -8,8 +8,11 @@
 #include <QFont>
 #include <QPointF>
 #include <QRectF>
+#include <memory>
 #include <optional>
 #include <vector>
+
+#include "models/plan_evaluation.hpp"
 
 class QPainter;
 
@@ -21,6 +24,8 @@ struct PlanExtent;
 struct PlanStyle {
   double ellipse_spacing_s = 60.0;  // one 95% ellipse every this many seconds of the dive
   bool lat_lon_grid = false;        // otherwise metres from the entry point
+  // The plan being edited (planning mode), drawn over the dive or alone; null: none.
+  std::shared_ptr<const PlanOverlay> plan;
 };
 
 // Which part of the world the picture shows: a centre (east, north m) and a scale.
@@ -40,6 +45,11 @@ struct PlanLayout {
 };
 [[nodiscard]] PlanLayout plan_layout(const QRectF& rect, const DiveData& data,
                                      const PlanStyle& style, const QFont& font);
+
+// The track's extent grown to hold the planned route and its ellipses (only the plan's when
+// there is no track).
+[[nodiscard]] PlanExtent extent_with_plan(const PlanExtent& track_extent, bool has_track,
+                                          const PlanOverlay& plan);
 
 // A frame that shows the whole track and its largest ellipse in `map`, with a few pixels of
 // margin.

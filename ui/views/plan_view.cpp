@@ -36,6 +36,11 @@ void PlanCanvas::set_style(const PlanStyle& style) {
   update();
 }
 
+void PlanCanvas::set_plan_overlay(std::shared_ptr<const PlanOverlay> plan) {
+  style_.plan = std::move(plan);
+  update();
+}
+
 PlanLayout PlanCanvas::layout() const {
   return plan_layout(QRectF(rect()), *document_->data(), style_, font());
 }
@@ -47,7 +52,10 @@ PlanFrame PlanCanvas::frame() const {
     f.rect = map;
     return f;
   }
-  return fit_plan_frame(document_->views()->plan, map);
+  const PlanExtent& extent = document_->views()->plan;
+  if (style_.plan)
+    return fit_plan_frame(extent_with_plan(extent, !document_->empty(), *style_.plan), map);
+  return fit_plan_frame(extent, map);
 }
 
 void PlanCanvas::fit() {

@@ -23,6 +23,8 @@ class PlanCanvas : public QWidget {
 
   [[nodiscard]] const PlanStyle& style() const { return style_; }
   void set_style(const PlanStyle& style);
+  // The plan being edited, drawn over the dive (or alone); null removes it.
+  void set_plan_overlay(std::shared_ptr<const PlanOverlay> plan);
   [[nodiscard]] PlanLayout layout() const;
   [[nodiscard]] PlanFrame frame() const;
   // Every text box of the last paint (none overlap), for tests.

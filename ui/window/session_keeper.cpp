@@ -17,8 +17,9 @@ void SessionKeeper::mark_modified() {
   emit state_changed();
 }
 
-void SessionKeeper::save_to(const QString& path, const DiveData& data, const ViewState& view) {
-  write_session(std::filesystem::path(path.toStdString()), data, view);
+void SessionKeeper::save_to(const QString& path, const DiveData& data, const ViewState& view,
+                            const SessionExtras& extras) {
+  write_session(std::filesystem::path(path.toStdString()), data, view, extras);
   path_ = path;
   modified_ = false;
   emit state_changed();

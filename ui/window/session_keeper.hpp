@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "models/dive_data.hpp"
+#include "models/session_file.hpp"
 #include "models/view_state.hpp"
 
 class QWidget;
@@ -26,7 +27,8 @@ class SessionKeeper : public QObject {
   void mark_modified();
 
   // Throws std::runtime_error naming the file when it cannot be written.
-  void save_to(const QString& path, const DiveData& data, const ViewState& view);
+  void save_to(const QString& path, const DiveData& data, const ViewState& view,
+               const SessionExtras& extras = {});
 
   // Before the window closes: false when the user cancels. `save` writes the session.
   [[nodiscard]] bool confirm_close(QWidget* parent, const std::function<void()>& save);
