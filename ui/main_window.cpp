@@ -113,7 +113,7 @@ MainWindow::MainWindow(QWidget* parent, Layout layout)
   connect(job_, &LoadJob::finished, this, &MainWindow::on_job_finished);
   autosave_ = new SessionAutosave(
       [this] {
-        return AutosaveSnapshot{document_->data(), view_state(), {}};
+        return AutosaveSnapshot{document_->data(), view_state(), session_extras()};
       },
       this);
   connect(autosave_, &SessionAutosave::failed, this, [this](const QString& message) {

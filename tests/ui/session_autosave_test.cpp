@@ -9,11 +9,16 @@
 #include <QDateTime>
 #include <QFileInfo>
 #include <QProcess>
+#include <QSignalSpy>
+#include <QTableWidget>
 #include <QTest>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "main_window.hpp"
 #include "support/test_paths.hpp"
+#include "views/plan_editor.hpp"
+#include "window/plan_document.hpp"
 
 namespace divenav {
 namespace {
@@ -81,6 +86,51 @@ TEST(SessionAutosave, AKilledWindowsSessionIsOfferedBackAtTheNextStart) {
             0)
       << output;
   EXPECT_EQ(output.find("restoring"), std::string::npos) << output;
+}
+
+std::string text_of(const QString& path) {
+  std::ifstream in(path.toStdString());
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// In the window's own process: the plan being edited (nothing else open) goes into the autosave,
+// and a window started after one that did not exit cleanly gets it back in its editor.
+TEST(SessionAutosave, ThePlanBeingEditedIsKeptAndOfferedBack) {
+  const auto dir = test::scratch_dir("ui_autosave_plan");
+  qputenv("DIVENAV_STATE_DIR", QByteArray::fromStdString(dir.string()));
+  qputenv("DIVENAV_AUTOSAVE_S", "0.2");
+  const QString autosave = QString::fromStdString((dir / "autosave.divenav").string());
+  {
+    ui::MainWindow window(nullptr, ui::MainWindow::Layout::fresh);
+    window.show();
+    window.start_autosave();
+    window.new_plan();
+    window.plan_editor()->legs_table()->item(0, 1)->setData(Qt::EditRole, 150.0);
+    for (int waited_ms = 0; text_of(autosave).find("150") == std::string::npos && waited_ms < 20000;
+         waited_ms += 100) {
+      QTest::qWait(100);
+    }
+    const nlohmann::json session = nlohmann::json::parse(text_of(autosave));
+    ASSERT_TRUE(session.contains("plan")) << session.dump();
+    EXPECT_DOUBLE_EQ(session["plan"]["route"]["legs"][0]["distance_m"].get<double>(), 150.0);
+  }  // gone without a clean exit (no close, no quit): the autosave stays
+  ASSERT_TRUE(QFileInfo::exists(autosave));
+  {
+    ui::MainWindow window(nullptr, ui::MainWindow::Layout::fresh);
+    window.show();
+    window.start_autosave();
+    QSignalSpy evaluated(window.plan_document(), &ui::PlanDocument::evaluated);
+    ASSERT_TRUE(window.offer_restore(ui::MainWindow::RestoreAnswer::accept));
+    ASSERT_TRUE(evaluated.wait(30000));
+    const QTableWidget* legs = window.plan_editor()->legs_table();
+    ASSERT_EQ(legs->rowCount(), 4);
+    EXPECT_DOUBLE_EQ(legs->item(0, 1)->data(Qt::EditRole).toDouble(), 150.0);
+    EXPECT_TRUE(window.plan_document()->modified());  // restored work is not saved anywhere yet
+    window.close();                                   // a clean exit removes the autosave
+  }
+  EXPECT_FALSE(QFileInfo::exists(autosave));
+  qunsetenv("DIVENAV_STATE_DIR");
+  qunsetenv("DIVENAV_AUTOSAVE_S");
 }
 
 }  // namespace
