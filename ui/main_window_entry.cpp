@@ -99,6 +99,15 @@ WindowOptions parse_options(int argc, char** argv) {
   return options;
 }
 
+// When the window was constructed and when show() returned (s after start): show() creates the
+// OpenGL context (loading the GL driver) and paints the first frame, all before the event loop
+// runs, so it is part of the first stall the heartbeat sees.
+struct StartupTimes {
+  double created_s = 0.0;
+  double shown_s = 0.0;
+};
+StartupTimes startup_times;
+
 // Saves the window (after a plan still being evaluated, and a moment for the views to repaint)
 // and quits with the exit code.
 void save_window_and_quit(MainWindow& window, const StallWatch& stalls, const QString& png_path,
@@ -119,10 +128,12 @@ void save_window_and_quit(MainWindow& window, const StallWatch& stalls, const QS
     return;
   }
   std::printf(
-      "wrote %s (%dx%d) of \"%s\": dive loaded %.1f s and every view drawn %.1f s after start; "
-      "longest GUI-thread stall %.0f ms (ending %.1f s after start)\n",
+      "wrote %s (%dx%d) of \"%s\": window created %.2f s and shown %.2f s, dive loaded %.1f s "
+      "and every view drawn %.1f s after start; longest GUI-thread stall %.0f ms (ending %.1f s "
+      "after start)\n",
       png_path.toLocal8Bit().constData(), image.width(), image.height(),
-      window.windowTitle().toLocal8Bit().constData(), loaded_s, drawn_s, stalls.longest_stall_ms(),
+      window.windowTitle().toLocal8Bit().constData(), startup_times.created_s,
+      startup_times.shown_s, loaded_s, drawn_s, stalls.longest_stall_ms(),
       stalls.longest_stall_end_ms() / 1000.0);
   std::fflush(stdout);
   QCoreApplication::exit(0);
@@ -205,7 +216,9 @@ int run_main_window(int argc, char** argv) {
   // A screenshot leaves no trace and ignores a crashed session, unless --restore is given.
   const bool keeps_session = !options.screenshot || options.restore;
   if (keeps_session) window.start_autosave();
+  startup_times.created_s = stalls.elapsed_ms() / 1000.0;
   window.show();
+  startup_times.shown_s = stalls.elapsed_ms() / 1000.0;
   if (keeps_session &&
       window.offer_restore(options.restore.value_or(MainWindow::RestoreAnswer::ask))) {
     // The restored session is what the user had open.

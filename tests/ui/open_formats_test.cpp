@@ -120,6 +120,23 @@ TEST(OpenFormats, AScooterRouteOnlyFileIsDrawnAsATrack) {
   EXPECT_GT(test::count_pixels_near(plan, QColor(25, 55, 110), 30), 100);  // the track drawn
 }
 
+TEST(OpenFormats, ARealSuuntoDiveRouteIsDrawnAsATrack) {
+  DIVENAV_REQUIRE_SHARED(path, "formats/subsurface/suunto_nautic_sidemount.json");
+  MainWindow window(nullptr, MainWindow::Layout::fresh);
+  ASSERT_TRUE(test::open_and_wait(window, path.string()));
+  const DiveData& data = *window.document()->data();
+  EXPECT_EQ(data.kind, InputKind::dive_log);
+  EXPECT_EQ(data.input_format, "suunto-json");
+  ASSERT_GT(data.track.size(), 1000u);  // the watch's DiveRoute, about 1 s apart
+  ASSERT_TRUE(data.track.origin.has_value());
+  EXPECT_NEAR(data.track.origin->lat_deg, 48.332, 0.01);  // DiveRouteOrigin
+  EXPECT_NEAR(max_of(data.track.depth_m), 21.14, 1.0);    // inspect: max depth 21.14 m
+  QTest::qWait(200);
+  const QImage plan = window.plan_view()->canvas()->grab().toImage();
+  plan.save(QString(DIVENAV_TEST_OUTPUT) + "/open_suunto_plan.png");
+  EXPECT_GT(test::count_pixels_near(plan, QColor(25, 55, 110), 30), 100);
+}
+
 TEST(OpenFormats, ABadFileShowsItsFileLineAndColumn) {
   const auto dir = test::scratch_dir("ui_open_bad");
   const std::string csv = seacraft_route_csv(12);

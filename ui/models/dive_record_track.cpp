@@ -47,13 +47,15 @@ Track depth_only_track(const DiveRecord& dive) {
 
 Track dive_record_track(const DiveRecord& dive, std::vector<std::string>& notes) {
   if (!dive.route.empty()) {
-    notes.push_back(
-        "the device's own route (no IMU rows to reconstruct): it carries no uncertainty, so no "
-        "ellipses are drawn");
-    Track track = route_track(dive);
-    if (!track.origin)
+    // The device's own route, its drift corrected by the dive's fixes (route_drift.hpp), with
+    // the covariance of that correction.
+    RouteTrack route = corrected_route_track(dive);
+    notes.push_back("the device's own route (no IMU rows to reconstruct), corrected by " +
+                    std::to_string(route.drift.fixes_used) + " fix(es)");
+    for (std::string& note : route.drift.notes) notes.push_back(std::move(note));
+    if (!route.track.origin)
       notes.push_back("no fix places the route: positions are metres from its start");
-    return track;
+    return std::move(route.track);
   }
   if (dive.samples.empty()) {
     throw InputError(dive.computer.empty() ? std::string("dive") : dive.computer, 0, 0,

@@ -321,7 +321,11 @@ struct LegendEntry {
 
 std::vector<LegendEntry> legend_entries(const DiveData& data, const PlanStyle& style) {
   std::vector<LegendEntry> entries;
-  if (data.track.size()) entries.push_back({QObject::tr("reconstructed track"), 0, kTrack});
+  if (data.track.size()) {
+    entries.push_back({data.kind == InputKind::dive_log ? QObject::tr("device's own route")
+                                                        : QObject::tr("reconstructed track"),
+                       0, kTrack});
+  }
   if (data.truth) entries.push_back({QObject::tr("true track (simulator)"), 1, QColor(70, 70, 70)});
   if (data.track.size() && data.track.cov_en_m2.front().allFinite()) {
     entries.push_back(
