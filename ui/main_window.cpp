@@ -8,6 +8,7 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QInputDialog>
 #include <QKeySequence>
 #include <QLabel>
@@ -20,18 +21,21 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QtConcurrent/QtConcurrentRun>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <utility>
 
 #include "dialogs/import_dialog.hpp"
 #include "export/track_export.hpp"
+#include "io/file_text.hpp"
 #include "io/input_error.hpp"
 #include "models/demo_cache.hpp"
 #include "models/dive_document.hpp"
 #include "models/dive_loader.hpp"
 #include "models/session_file.hpp"
 #include "models/time_cursor.hpp"
+#include "render/plan_slate.hpp"
 #include "render/view_pictures.hpp"
 #include "views/curve_chart_view.hpp"
 #include "views/depth_profile_view.hpp"
@@ -234,6 +238,8 @@ void MainWindow::build_menus() {
       &MainWindow::choose_and_open_plan);
   add(file, tr("Save pla&n"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S), &MainWindow::save_plan);
   add(file, tr("Save plan as…"), QKeySequence(), &MainWindow::save_plan_as);
+  add(file, tr("Export plan slate and route…"), QKeySequence(),
+      &MainWindow::choose_and_export_plan);
   file->addSeparator();
   add(file, tr("&Export track…"), QKeySequence(Qt::CTRL | Qt::Key_E),
       &MainWindow::choose_and_export_track);
@@ -634,6 +640,49 @@ void MainWindow::save_plan_as() {
   } catch (const std::exception& error) {
     show_error(tr("Could not save the plan"), QString::fromStdString(error.what()));
   }
+}
+
+void MainWindow::export_plan_to(const QString& slate_pdf) {
+  const PlanEvaluation& e = plan_document_->evaluation();
+  if (!e.plan || !e.outcome) {
+    emit plan_exported(tr("the plan has not been evaluated (or the planner refused it)"));
+    return;
+  }
+  const std::filesystem::path pdf = to_path(slate_pdf);
+  auto* watcher = new QFutureWatcher<QString>(this);
+  connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, slate_pdf] {
+    const QString error = watcher->result();
+    watcher->deleteLater();
+    if (error.isEmpty()) {
+      statusBar()->showMessage(tr("Slate and route written beside %1").arg(slate_pdf), 8000);
+    } else {
+      show_error(tr("Could not export the plan"), error);
+    }
+    emit plan_exported(error);
+  });
+  watcher->setFuture(QtConcurrent::run([plan = e.plan, outcome = e.outcome, pdf]() -> QString {
+    try {
+      std::filesystem::path png = pdf;
+      write_plan_slate(pdf, png.replace_extension(".png"), *plan, *outcome);
+      if (const auto gpx = route_gpx(*plan, *outcome)) {
+        std::filesystem::path route = pdf;
+        write_file_text(route.replace_extension(".gpx"), *gpx);
+      }
+    } catch (const std::exception& error) {
+      return QString::fromStdString(error.what());
+    }
+    return QString();
+  }));
+}
+
+void MainWindow::choose_and_export_plan() {
+  if (!plan_document_->has_plan()) return;
+  QString path = QFileDialog::getSaveFileName(this, tr("Export the plan's slate"), last_directory(),
+                                              tr("Slate PDF (*.pdf)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".pdf";
+  remember_directory(path);
+  export_plan_to(path);
 }
 
 void MainWindow::show_plan_overlay() {

@@ -93,6 +93,9 @@ class MainWindow : public QMainWindow {
   void open_plan(const QString& path);
   // Throws std::runtime_error naming the file when it cannot be written.
   void save_plan_to(const QString& path);
+  // The evaluated plan's slate (PDF, and the same page as PNG beside it) and, when the route has
+  // an origin, its GPX route — drawn and written on a worker thread; `plan_exported` tells when.
+  void export_plan_to(const QString& slate_pdf);
   // Every widget that draws a view (the charts' viewports, the 3-D GL widget), e.g. to wait
   // until all have drawn.
   [[nodiscard]] std::vector<QWidget*> view_widgets() const;
@@ -103,6 +106,7 @@ class MainWindow : public QMainWindow {
 
  signals:
   void load_finished(bool succeeded);
+  void plan_exported(const QString& error);  // empty on success
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -135,6 +139,7 @@ class MainWindow : public QMainWindow {
   void choose_and_open_plan();
   void save_plan();
   void save_plan_as();
+  void choose_and_export_plan();
   void show_plan_overlay();
   [[nodiscard]] SessionExtras session_extras() const;
 

@@ -91,6 +91,17 @@ TEST(PlanningMode, APlanOpensWithItsSlateFiguresAndIsDrawn) {
   EXPECT_DOUBLE_EQ(saved.route->legs[0].distance_m, 200.0);
   EXPECT_DOUBLE_EQ(saved.route->current.towards_deg, 90.0);
   EXPECT_FALSE(window.plan_document()->modified());
+  // The slate and the GPX route, written on a worker thread.
+  QSignalSpy exported(&window, &MainWindow::plan_exported);
+  window.export_plan_to(QString::fromStdString((dir / "slate.pdf").string()));
+  ASSERT_TRUE(exported.wait(30000));
+  EXPECT_TRUE(exported.first().first().toString().isEmpty())
+      << exported.first().first().toString().toStdString();
+  EXPECT_GT(std::filesystem::file_size(dir / "slate.pdf"), 1000u);
+  EXPECT_FALSE(QImage(QString::fromStdString((dir / "slate.png").string())).isNull());
+  std::ifstream gpx(dir / "slate.gpx");
+  const std::string route((std::istreambuf_iterator<char>(gpx)), {});
+  EXPECT_NE(route.find("<rte>"), std::string::npos);
   std::string output;
   EXPECT_EQ(test::run_divenav("plan " + (dir / "saved.json").string() + " --out " +
                                   (dir / "out").string() + " --no-slate",
