@@ -8,6 +8,8 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
+#include <QInputDialog>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
@@ -19,19 +21,26 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QtConcurrent/QtConcurrentRun>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <utility>
 
 #include "dialogs/import_dialog.hpp"
 #include "export/track_export.hpp"
+#include "io/file_text.hpp"
 #include "io/input_error.hpp"
 #include "models/demo_cache.hpp"
 #include "models/dive_document.hpp"
 #include "models/dive_loader.hpp"
 #include "models/session_file.hpp"
 #include "models/time_cursor.hpp"
+#include "render/plan_slate.hpp"
 #include "render/view_pictures.hpp"
 #include "views/curve_chart_view.hpp"
 #include "views/depth_profile_view.hpp"
 #include "views/heading_comparison_view.hpp"
+#include "views/plan_editor.hpp"
 #include "views/plan_view.hpp"
 #include "views/signals_view.hpp"
 #include "views/summary_panel.hpp"
@@ -39,15 +48,20 @@
 #include "views/track_3d_view.hpp"
 #include "vtk/vtk_view_widget.hpp"
 #include "window/load_job.hpp"
+#include "window/plan_document.hpp"
 #include "window/recent_files.hpp"
+#include "window/session_autosave.hpp"
 #include "window/session_keeper.hpp"
 
 namespace divenav::ui {
 
 namespace {
 
+// Formats are found from the content (docs/formats.md); the filter only helps to find files.
 const QString kOpenFilter = QObject::tr(
-    "Dive files (*.csv *.csv.gz *.gz *.divenav *.json);;Sensor logs (*.csv *.csv.gz);;"
+    "Dive files (*.csv *.csv.gz *.gz *.divenav *.json *.fit *.xml *.ssrf *.uddf *.zip);;"
+    "Sensor logs and phone recordings (*.csv *.csv.gz *.gz *.zip);;"
+    "Dive computers (*.json *.fit *.xml *.ssrf *.uddf);;Scooter consoles (*.csv);;"
     "DiveNav sessions (*.divenav *.json);;All files (*)");
 
 std::filesystem::path to_path(const QString& path) {
@@ -70,6 +84,7 @@ MainWindow::MainWindow(QWidget* parent, Layout layout)
       cursor_(new TimeCursor(this)),
       job_(new LoadJob(this)),
       session_(new SessionKeeper(this)),
+      plan_document_(new PlanDocument(this)),
       layout_(layout) {
   setObjectName("main_window");
   setAcceptDrops(true);
@@ -100,7 +115,27 @@ MainWindow::MainWindow(QWidget* parent, Layout layout)
 
   connect(job_, &LoadJob::progressed, this, &MainWindow::show_progress);
   connect(job_, &LoadJob::finished, this, &MainWindow::on_job_finished);
+  autosave_ = new SessionAutosave(
+      [this] {
+        return AutosaveSnapshot{document_->data(), view_state(), session_extras()};
+      },
+      this);
+  connect(autosave_, &SessionAutosave::failed, this, [this](const QString& message) {
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000);
+  });
+  // QCoreApplication::exit (e.g. after a screenshot) is a clean exit too.
+  connect(qApp, &QCoreApplication::aboutToQuit, autosave_, [this] {
+    if (autosave_->active()) autosave_->finish();
+  });
   connect(session_, &SessionKeeper::state_changed, this, &MainWindow::update_title);
+  // The plan is compared with whatever dive is open, and drawn on the plan view.
+  connect(document_, &DiveDocument::changed, this,
+          [this] { plan_document_->set_dive(document_->data()); });
+  connect(plan_document_, &PlanDocument::evaluated, this, &MainWindow::show_plan_overlay);
+  connect(plan_document_, &PlanDocument::changed, this, [this] {
+    autosave_->changed();
+    update_title();
+  });
   connect(track_3d_, &Track3dView::settings_changed, this, &MainWindow::mark_modified);
   connect(plan_, &PlanView::settings_changed, this, &MainWindow::mark_modified);
   build_menus();
@@ -137,6 +172,10 @@ void MainWindow::build_docks() {
   QDockWidget* heading =
       dock(heading_, tr("Kalman comparison (heading)"), "heading_dock", Qt::BottomDockWidgetArea);
   QDockWidget* signal = dock(signals_, tr("Signals"), "signals_dock", Qt::BottomDockWidgetArea);
+  plan_editor_ = new PlanEditor(plan_document_, this);
+  QDockWidget* planner =
+      dock(plan_editor_, tr("Planner (divenav-plan)"), "planner_dock", Qt::LeftDockWidgetArea);
+  planner->hide();
   splitDockWidget(plan, summary, Qt::Vertical);
   tabifyDockWidget(depth, heading);
   tabifyDockWidget(heading, signal);
@@ -153,6 +192,16 @@ void MainWindow::size_docks() {
   resizeDocks({depth}, {static_cast<int>(0.32 * height())}, Qt::Vertical);
   const int column = static_cast<int>(0.62 * height());
   resizeDocks({plan, summary}, {column * 3 / 5, column * 2 / 5}, Qt::Vertical);
+  size_planner();
+}
+
+void MainWindow::size_planner() {
+  // The editor and its slate need room: the 3-D view and the charts below give it.
+  auto* planner = findChild<QDockWidget*>("planner_dock");
+  if (!planner->isVisible()) return;
+  resizeDocks({planner}, {static_cast<int>(0.45 * width())}, Qt::Horizontal);
+  resizeDocks({findChild<QDockWidget*>("depth_dock")}, {static_cast<int>(0.22 * height())},
+              Qt::Vertical);
 }
 
 void MainWindow::showEvent(QShowEvent* event) {
@@ -173,6 +222,8 @@ void MainWindow::build_menus() {
     return action;
   };
   add(file, tr("&Open…"), QKeySequence::Open, &MainWindow::choose_and_open);
+  add(file, tr("Open &folder (phone recording)…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
+      &MainWindow::choose_and_open_folder);
   add(file, tr("&Import log…"), QKeySequence(Qt::CTRL | Qt::Key_I), &MainWindow::choose_and_import);
   add(file, tr("Open &demo dive"), QKeySequence(Qt::CTRL | Qt::Key_D), &MainWindow::open_demo);
   recent_ = new RecentFiles(file->addMenu(tr("Open &recent")), this);
@@ -181,6 +232,14 @@ void MainWindow::build_menus() {
   file->addSeparator();
   add(file, tr("&Save session"), QKeySequence::Save, &MainWindow::save_session);
   add(file, tr("Save session &as…"), QKeySequence::SaveAs, &MainWindow::save_session_as);
+  file->addSeparator();
+  add(file, tr("&New plan"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_N), &MainWindow::new_plan);
+  add(file, tr("Open p&lan…"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O),
+      &MainWindow::choose_and_open_plan);
+  add(file, tr("Save pla&n"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S), &MainWindow::save_plan);
+  add(file, tr("Save plan as…"), QKeySequence(), &MainWindow::save_plan_as);
+  add(file, tr("Export plan slate and route…"), QKeySequence(),
+      &MainWindow::choose_and_export_plan);
   file->addSeparator();
   add(file, tr("&Export track…"), QKeySequence(Qt::CTRL | Qt::Key_E),
       &MainWindow::choose_and_export_track);
@@ -207,6 +266,10 @@ void MainWindow::build_menus() {
       [this] { cursor_->set_time_s(cursor_->end_s()); });
   add(view, tr("&Reset 3-D view"), QKeySequence(Qt::CTRL | Qt::Key_R),
       [this] { track_3d_->reset_view(); });
+  QAction* planning = add(view, tr("P&lanning mode"), QKeySequence(Qt::CTRL | Qt::Key_P), [this] {
+    set_planning_mode(!findChild<QDockWidget*>("planner_dock")->isVisible());
+  });
+  planning->setObjectName("planning_mode_action");
   view->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
 
@@ -235,13 +298,15 @@ void MainWindow::show_shortcuts() {
          "export track · Esc cancel loading"));
 }
 
-void MainWindow::open_path(const QString& path, const ProcessSettings& settings) {
+void MainWindow::open_path(const QString& path, const ProcessSettings& settings,
+                           std::size_t dive_number) {
   const std::filesystem::path file = to_path(path);
+  load_settings_ = settings;
   show_loading(tr("Opening %1").arg(QFileInfo(path).fileName()));
-  job_->start(path,
-              [file, settings](const std::atomic<bool>& cancel, const LoadJob::Progress& progress) {
-                return load_input(file, settings, progress, &cancel);
-              });
+  job_->start(path, [file, settings, dive_number](const std::atomic<bool>& cancel,
+                                                  const LoadJob::Progress& progress) {
+    return load_input(file, settings, progress, &cancel, dive_number);
+  });
 }
 
 void MainWindow::open_demo() {
@@ -274,6 +339,7 @@ void MainWindow::show_progress(double fraction, const QString& stage) {
 void MainWindow::on_job_finished(const LoadOutcome& outcome) {
   for (QWidget* w : std::initializer_list<QWidget*>{progress_label_, progress_, cancel_button_})
     w->hide();
+  const bool restored = std::exchange(restoring_, false);
   const QString& path = job_->path();
   const QString name = path.isEmpty() ? tr("the demo dive") : QFileInfo(path).fileName();
   if (outcome.cancelled) {
@@ -282,16 +348,27 @@ void MainWindow::on_job_finished(const LoadOutcome& outcome) {
     emit load_finished(false);
     return;
   }
+  if (!outcome.dive_choices.isEmpty()) {
+    ask_which_dive(path, outcome.dive_choices);
+    emit load_finished(false);
+    return;
+  }
   if (!outcome.error.isEmpty() || !outcome.data) {
     show_error(tr("Could not open %1").arg(name), outcome.error);
     emit load_finished(false);
     return;
   }
-  if (!path.isEmpty() && layout_ == Layout::restored) recent_->remember(path);
+  if (!path.isEmpty() && layout_ == Layout::restored && !restored) recent_->remember(path);
   const bool is_session = outcome.data->kind == InputKind::session;
   apply_loaded(outcome.data, outcome.views);
-  // Applying a session's saved view is not a change to it.
-  session_->opened(is_session ? path : QString());
+  // Applying a session's saved view is not a change to it; a restored autosave is unsaved work.
+  session_->opened(is_session && !restored ? path : QString());
+  if (restored) session_->mark_modified();
+  if (!outcome.data->plan_json.empty()) {
+    plan_document_->restore_text(outcome.data->plan_json);
+    set_planning_mode(true);
+  }
+  autosave_->input_changed();
   emit load_finished(true);
 }
 
@@ -321,6 +398,33 @@ void MainWindow::show_error(const QString& title, const QString& message) {
   error_dialog_ = box;
   box->open();
   statusBar()->showMessage(title, 8000);
+}
+
+void MainWindow::ask_which_dive(const QString& path, const QStringList& choices) {
+  if (dive_dialog_) dive_dialog_->close();
+  auto* dialog = new QInputDialog(this);
+  dialog->setObjectName("dive_choice_dialog");
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setWindowTitle(tr("Pick the dive"));
+  dialog->setLabelText(tr("%1 holds %2 dives. Which one should be opened?")
+                           .arg(QFileInfo(path).fileName())
+                           .arg(choices.size()));
+  dialog->setComboBoxItems(choices);
+  dialog->setComboBoxEditable(false);
+  dialog->setOption(QInputDialog::UseListViewForComboBoxItems);
+  connect(dialog, &QInputDialog::textValueSelected, this,
+          [this, path, choices](const QString& text) {
+            const auto index = choices.indexOf(text);
+            if (index >= 0) open_path(path, load_settings_, static_cast<std::size_t>(index) + 1);
+          });
+  dive_dialog_ = dialog;
+  dialog->open();
+  statusBar()->showMessage(tr("%1 holds several dives: pick one").arg(QFileInfo(path).fileName()),
+                           8000);
+}
+
+QInputDialog* MainWindow::dive_choice_dialog() const {
+  return dive_dialog_.data();
 }
 
 std::vector<QWidget*> MainWindow::view_widgets() const {
@@ -359,7 +463,7 @@ void MainWindow::apply_view_state(const ViewState& state) {
 }
 
 void MainWindow::save_session_to(const QString& path) {
-  session_->save_to(path, *document_->data(), view_state());
+  session_->save_to(path, *document_->data(), view_state(), session_extras());
   recent_->remember(path);
   statusBar()->showMessage(tr("Session saved to %1").arg(path), 8000);
 }
@@ -392,6 +496,14 @@ void MainWindow::export_pictures_to(const QString& directory) {
 void MainWindow::choose_and_open() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Open a log, track or session"),
                                                     last_directory(), kOpenFilter);
+  if (path.isEmpty()) return;
+  remember_directory(path);
+  open_path(path);
+}
+
+void MainWindow::choose_and_open_folder() {
+  const QString path = QFileDialog::getExistingDirectory(
+      this, tr("Open a phone recording (Sensor Logger or phyphox folder)"), last_directory());
   if (path.isEmpty()) return;
   remember_directory(path);
   open_path(path);
@@ -464,6 +576,156 @@ void MainWindow::choose_and_export_pictures() {
 
 void MainWindow::mark_modified() {
   if (!document_->empty()) session_->mark_modified();
+  autosave_->changed();
+}
+
+void MainWindow::set_planning_mode(bool on) {
+  auto* planner = findChild<QDockWidget*>("planner_dock");
+  const bool was_visible = planner->isVisible();
+  planner->setVisible(on);
+  // A mode: the 3-D view gives its room to the editor and the plan view, and comes back after.
+  track_3d_->setVisible(!on);
+  if (!on) return;
+  findChild<QDockWidget*>("plan_dock")->raise();
+  // Once the dock is laid out (and after the first show's own sizing).
+  if (!was_visible) QTimer::singleShot(0, this, &MainWindow::size_planner);
+  if (!plan_document_->has_plan() && !plan_document_->busy()) new_plan();
+}
+
+void MainWindow::new_plan() {
+  plan_editor_->show_plan(PlanEditor::starter_plan());
+  plan_document_->set_plan(PlanEditor::starter_plan());
+  set_planning_mode(true);
+}
+
+void MainWindow::open_plan(const QString& path) {
+  plan_document_->open(path);
+  set_planning_mode(true);
+}
+
+void MainWindow::save_plan_to(const QString& path) {
+  plan_document_->save_to(path);
+  statusBar()->showMessage(tr("Plan saved to %1").arg(path), 8000);
+}
+
+void MainWindow::choose_and_open_plan() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a dive plan"), last_directory(),
+                                                    tr("DiveNav plans (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  remember_directory(path);
+  open_plan(path);
+}
+
+void MainWindow::save_plan() {
+  if (plan_document_->path().isEmpty()) {
+    save_plan_as();
+    return;
+  }
+  try {
+    save_plan_to(plan_document_->path());
+  } catch (const std::exception& error) {
+    show_error(tr("Could not save the plan"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::save_plan_as() {
+  if (!plan_document_->has_plan()) return;
+  QString path = QFileDialog::getSaveFileName(this, tr("Save plan"), last_directory(),
+                                              tr("DiveNav plans (*.json)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".json";
+  remember_directory(path);
+  try {
+    save_plan_to(path);
+  } catch (const std::exception& error) {
+    show_error(tr("Could not save the plan"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::export_plan_to(const QString& slate_pdf) {
+  const PlanEvaluation& e = plan_document_->evaluation();
+  if (!e.plan || !e.outcome) {
+    emit plan_exported(tr("the plan has not been evaluated (or the planner refused it)"));
+    return;
+  }
+  const std::filesystem::path pdf = to_path(slate_pdf);
+  auto* watcher = new QFutureWatcher<QString>(this);
+  connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, slate_pdf] {
+    const QString error = watcher->result();
+    watcher->deleteLater();
+    if (error.isEmpty()) {
+      statusBar()->showMessage(tr("Slate and route written beside %1").arg(slate_pdf), 8000);
+    } else {
+      show_error(tr("Could not export the plan"), error);
+    }
+    emit plan_exported(error);
+  });
+  watcher->setFuture(QtConcurrent::run([plan = e.plan, outcome = e.outcome, pdf]() -> QString {
+    try {
+      std::filesystem::path png = pdf;
+      write_plan_slate(pdf, png.replace_extension(".png"), *plan, *outcome);
+      if (const auto gpx = route_gpx(*plan, *outcome)) {
+        std::filesystem::path route = pdf;
+        write_file_text(route.replace_extension(".gpx"), *gpx);
+      }
+    } catch (const std::exception& error) {
+      return QString::fromStdString(error.what());
+    }
+    return QString();
+  }));
+}
+
+void MainWindow::choose_and_export_plan() {
+  if (!plan_document_->has_plan()) return;
+  QString path = QFileDialog::getSaveFileName(this, tr("Export the plan's slate"), last_directory(),
+                                              tr("Slate PDF (*.pdf)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".pdf";
+  remember_directory(path);
+  export_plan_to(path);
+}
+
+void MainWindow::show_plan_overlay() {
+  const Track* track = document_->empty() ? nullptr : &document_->track();
+  const auto overlay = plan_overlay(plan_document_->evaluation(), track);
+  plan_->canvas()->set_plan_overlay(overlay ? std::make_shared<const PlanOverlay>(*overlay)
+                                            : nullptr);
+}
+
+SessionExtras MainWindow::session_extras() const {
+  SessionExtras extras;
+  // Only a plan that is JSON: an unreadable file opened as a plan is not kept in sessions.
+  if (plan_document_->has_plan() && nlohmann::json::accept(plan_document_->text()))
+    extras.plan_json = plan_document_->text();
+  return extras;
+}
+
+void MainWindow::start_autosave() {
+  autosave_->start();
+}
+
+bool MainWindow::offer_restore(RestoreAnswer answer) {
+  const std::optional<QDateTime> written = autosave_->left_over();
+  if (!written) return false;
+  const QString when = written->toString("HH:mm");
+  bool accept = answer == RestoreAnswer::accept;
+  if (answer == RestoreAnswer::ask) {
+    accept = QMessageBox::question(
+                 this, tr("Restore the session?"),
+                 tr("DiveNav did not close cleanly; restore the session from %1?").arg(when),
+                 QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+  }
+  if (!accept) {
+    autosave_->set_aside_left_over();
+    return false;
+  }
+  std::printf("restoring the session autosaved at %s (%s)\n", when.toLocal8Bit().constData(),
+              autosave_->file_path().toLocal8Bit().constData());
+  std::fflush(stdout);
+  // Read into memory by the load job before the next autosave replaces the file.
+  restoring_ = true;
+  open_path(autosave_->file_path());
+  return true;
 }
 
 void MainWindow::update_title() {
@@ -479,9 +741,12 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
-  QSettings settings;
-  settings.setValue("geometry", saveGeometry());
-  settings.setValue("window_state", saveState());
+  if (layout_ == Layout::restored) {
+    QSettings settings;
+    settings.setValue("geometry", saveGeometry());
+    settings.setValue("window_state", saveState());
+  }
+  if (autosave_->active()) autosave_->finish();
   event->accept();
 }
 

@@ -1,8 +1,10 @@
 #include "main_window_entry.hpp"
 
 #include <QApplication>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QImage>
+#include <QInputDialog>
 #include <QMessageBox>
 #include <QTimer>
 #include <cstdio>
@@ -15,6 +17,7 @@
 #include "app_setup.hpp"
 #include "main_window.hpp"
 #include "window/draw_watch.hpp"
+#include "window/plan_document.hpp"
 #include "window/stall_watch.hpp"
 
 namespace divenav::ui {
@@ -28,6 +31,10 @@ struct WindowOptions {
   std::optional<std::string> file;
   std::optional<std::string> screenshot;
   std::optional<QSize> size;
+  std::size_t dive_number = 0;  // 0: ask when the file holds several
+  // How to answer the offer of a session autosaved by a run that did not close cleanly.
+  std::optional<MainWindow::RestoreAnswer> restore;
+  std::optional<std::string> plan;  // a divenav-plan to open in the planning mode
 };
 
 std::optional<QSize> parse_size(const std::string& text) {
@@ -56,6 +63,28 @@ WindowOptions parse_options(int argc, char** argv) {
     } else if (word == "--size") {
       options.size = parse_size(value());
       if (!options.size) throw std::invalid_argument("--size wants WIDTHxHEIGHT, e.g. 1280x800");
+    } else if (word == "--dive") {
+      const std::string& number = value();
+      char tail = 0;
+      unsigned long n = 0;
+      if (std::sscanf(number.c_str(), "%lu%c", &n, &tail) != 1 || n == 0)
+        throw std::invalid_argument("--dive wants a dive number from 1, not '" + number + "'");
+      options.dive_number = n;
+    } else if (word == "--plan") {
+      options.plan = value();
+      if (!std::filesystem::exists(*options.plan))
+        throw std::invalid_argument("--plan: there is no file " + *options.plan);
+    } else if (word == "--restore") {
+      const std::string& answer = value();
+      if (answer == "ask") {
+        options.restore = MainWindow::RestoreAnswer::ask;
+      } else if (answer == "accept") {
+        options.restore = MainWindow::RestoreAnswer::accept;
+      } else if (answer == "decline") {
+        options.restore = MainWindow::RestoreAnswer::decline;
+      } else {
+        throw std::invalid_argument("--restore is ask, accept or decline, not '" + answer + "'");
+      }
     } else if (word.rfind("--", 0) == 0) {
       throw std::invalid_argument("unknown option " + word);
     } else if (options.file) {
@@ -70,6 +99,46 @@ WindowOptions parse_options(int argc, char** argv) {
   return options;
 }
 
+// When the window was constructed and when show() returned (s after start): show() creates the
+// OpenGL context (loading the GL driver) and paints the first frame, all before the event loop
+// runs, so it is part of the first stall the heartbeat sees.
+struct StartupTimes {
+  double created_s = 0.0;
+  double shown_s = 0.0;
+};
+StartupTimes startup_times;
+
+// Saves the window (after a plan still being evaluated, and a moment for the views to repaint)
+// and quits with the exit code.
+void save_window_and_quit(MainWindow& window, const StallWatch& stalls, const QString& png_path,
+                          double loaded_s) {
+  const double drawn_s = stalls.elapsed_ms() / 1000.0;
+  if (window.plan_document()->busy()) {
+    QEventLoop wait;
+    QObject::connect(window.plan_document(), &PlanDocument::evaluated, &wait, &QEventLoop::quit);
+    wait.exec();
+  }
+  QEventLoop settle;
+  QTimer::singleShot(300, &settle, &QEventLoop::quit);
+  settle.exec();
+  const QImage image = window.grab().toImage();
+  if (image.isNull() || !image.save(png_path, "PNG")) {
+    std::cerr << "divenav: could not write " << png_path.toStdString() << "\n";
+    QCoreApplication::exit(1);
+    return;
+  }
+  std::printf(
+      "wrote %s (%dx%d) of \"%s\": window created %.2f s and shown %.2f s, dive loaded %.1f s "
+      "and every view drawn %.1f s after start; longest GUI-thread stall %.0f ms (ending %.1f s "
+      "after start)\n",
+      png_path.toLocal8Bit().constData(), image.width(), image.height(),
+      window.windowTitle().toLocal8Bit().constData(), startup_times.created_s,
+      startup_times.shown_s, loaded_s, drawn_s, stalls.longest_stall_ms(),
+      stalls.longest_stall_end_ms() / 1000.0);
+  std::fflush(stdout);
+  QCoreApplication::exit(0);
+}
+
 // Saves the window once every view has drawn the loaded dive, then quits with the exit code.
 void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
                                 const QString& png_path) {
@@ -82,7 +151,9 @@ void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
       const QMessageBox* error = window.error_dialog();
       std::cerr << "divenav: "
                 << (error ? (error->windowTitle() + ": " + error->text()).toStdString()
-                          : std::string("loading was cancelled"))
+                    : window.dive_choice_dialog()
+                        ? std::string("the file holds several dives: give --dive N")
+                        : std::string("loading was cancelled"))
                 << "\n";
       QCoreApplication::exit(1);
       return;
@@ -99,27 +170,21 @@ void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
   });
   QObject::connect(watch, &DrawWatch::drawn, &window, [&, deadline, png_path] {
     deadline->stop();
-    const double drawn_s = stalls.elapsed_ms() / 1000.0;
-    const QImage image = window.grab().toImage();
-    if (image.isNull() || !image.save(png_path, "PNG")) {
-      std::cerr << "divenav: could not write " << png_path.toStdString() << "\n";
-      QCoreApplication::exit(1);
-      return;
-    }
-    std::printf(
-        "wrote %s (%dx%d): dive loaded %.1f s and every view drawn %.1f s after start; longest "
-        "GUI-thread stall %.0f ms (ending %.1f s after start)\n",
-        png_path.toLocal8Bit().constData(), image.width(), image.height(), loaded_ms / 1000.0,
-        drawn_s, stalls.longest_stall_ms(), stalls.longest_stall_end_ms() / 1000.0);
-    std::fflush(stdout);
-    QCoreApplication::exit(0);
+    save_window_and_quit(window, stalls, png_path, loaded_ms / 1000.0);
   });
+}
+
+// A plan alone (no dive): saved once the planner has evaluated it.
+void take_plan_screenshot(MainWindow& window, const StallWatch& stalls, const QString& png_path) {
+  QObject::connect(window.plan_document(), &PlanDocument::evaluated, &window,
+                   [&, png_path] { save_window_and_quit(window, stalls, png_path, 0.0); });
 }
 
 }  // namespace
 
 bool is_window_option(const std::string& word) {
-  return word == "--screenshot" || word == "--size";
+  return word == "--screenshot" || word == "--size" || word == "--dive" || word == "--restore" ||
+         word == "--plan";
 }
 
 int run_main_window(int argc, char** argv) {
@@ -138,16 +203,35 @@ int run_main_window(int argc, char** argv) {
   MainWindow window(nullptr,
                     options.screenshot ? MainWindow::Layout::fresh : MainWindow::Layout::restored);
   if (options.size) window.resize(*options.size);
+  // With a plan and no file, the planning mode opens on the plan alone (no demo dive).
+  const bool plan_only = options.plan && !options.file;
   if (options.screenshot) {
-    take_screenshot_when_drawn(
-        window, stalls, QFileInfo(QString::fromStdString(*options.screenshot)).absoluteFilePath());
+    const QString png = QFileInfo(QString::fromStdString(*options.screenshot)).absoluteFilePath();
+    if (plan_only) {
+      take_plan_screenshot(window, stalls, png);
+    } else {
+      take_screenshot_when_drawn(window, stalls, png);
+    }
   }
+  // A screenshot leaves no trace and ignores a crashed session, unless --restore is given.
+  const bool keeps_session = !options.screenshot || options.restore;
+  if (keeps_session) window.start_autosave();
+  startup_times.created_s = stalls.elapsed_ms() / 1000.0;
   window.show();
-  if (options.file) {
-    window.open_path(QFileInfo(QString::fromLocal8Bit(options.file->c_str())).absoluteFilePath());
+  startup_times.shown_s = stalls.elapsed_ms() / 1000.0;
+  if (keeps_session &&
+      window.offer_restore(options.restore.value_or(MainWindow::RestoreAnswer::ask))) {
+    // The restored session is what the user had open.
+  } else if (plan_only) {
+    // Nothing to load: the plan is opened below.
+  } else if (options.file) {
+    window.open_path(QFileInfo(QString::fromLocal8Bit(options.file->c_str())).absoluteFilePath(),
+                     {}, options.dive_number);
   } else {
     window.open_demo();
   }
+  if (options.plan)
+    window.open_plan(QFileInfo(QString::fromStdString(*options.plan)).absoluteFilePath());
   return application.exec();
 }
 
