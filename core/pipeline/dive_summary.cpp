@@ -64,6 +64,12 @@ std::string summary_json(const DiveSummary& s) {
     json["heading_bias_deg"] = {{"value", *s.heading_bias_deg},
                                 {"sigma", s.heading_bias_sigma_deg.value_or(0.0)}};
   }
+  if (s.mount_yaw_deg) {
+    json["mounting_yaw_deg"] = {{"value", *s.mount_yaw_deg},
+                                {"sigma", s.mount_yaw_sigma_deg.value_or(0.0)},
+                                {"from_kicks", s.mount_yaw_from_kicks_deg.value_or(0.0)},
+                                {"from_kicks_sigma", s.mount_yaw_from_kicks_sigma_deg.value_or(0.0)}};
+  }
   if (s.depth_sigma_m) json["depth_sigma_m"] = *s.depth_sigma_m;
   return json.dump(2) + "\n";
 }

@@ -28,7 +28,13 @@ struct DiveSummary {
   // The dead reckoning's heading bias (rotation of the compass track onto the fixes), smoothed.
   std::optional<double> heading_bias_deg;
   std::optional<double> heading_bias_sigma_deg;
-  std::optional<double> depth_sigma_m;  // 1σ of depth from pressure (surface pressure, noise)
+  // The device's yaw in its housing (travel heading = device heading + this), smoothed, and the
+  // kicks' thrust-axis estimate it started from; unset when the kicks did not show it.
+  std::optional<double> mount_yaw_deg;
+  std::optional<double> mount_yaw_sigma_deg;
+  std::optional<double> mount_yaw_from_kicks_deg;
+  std::optional<double> mount_yaw_from_kicks_sigma_deg;
+  std::optional<double> depth_sigma_m;    // 1σ of depth from pressure (surface pressure, noise)
   std::optional<double> declination_deg;  // the one applied to the headings
   std::string declination_source;         // "given", "wmm2025", "none"
   std::string declination_detail;         // where and when the model was evaluated

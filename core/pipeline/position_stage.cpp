@@ -6,6 +6,7 @@
 
 #include "pipeline/log_metadata.hpp"
 #include "position/kick_speed_model.hpp"
+#include "position/mounting_estimate.hpp"
 
 namespace divenav {
 
@@ -28,6 +29,27 @@ std::vector<double> depth_or_nan(const DepthEstimate& depth, std::size_t rows) {
   return std::vector<double>(rows, std::numeric_limits<double>::quiet_NaN());
 }
 
+// The device's yaw in its housing from the kicks' thrust axis (position/mounting_estimate.hpp),
+// the dead reckoning's prior for its mounting state; without one, +x is the swim direction.
+void take_mounting(const SensorLog& rows, const AttitudeStageResult& attitude,
+                   const std::vector<double>& cadence_hz, DeadReckoningInput& input,
+                   StageNotes& notes) {
+  std::vector<bool> kicking(cadence_hz.size());
+  for (std::size_t i = 0; i < cadence_hz.size(); ++i) kicking[i] = cadence_hz[i] > 0.0;
+  MountingSettings settings;
+  settings.timing = rows.sample_timing();
+  std::string why;
+  const std::optional<MountingEstimate> mounting =
+      estimate_mounting(rows.t_s, attitude.estimate.device_to_enu, rows.accel_mps2, rows.gyro_radps,
+                        kicking, settings, &why);
+  if (!mounting) {
+    notes.not_estimated.push_back(why + "; the device's +x is taken as the swim direction");
+    return;
+  }
+  input.mount_yaw_deg = mounting->yaw_offset_deg;
+  input.mount_yaw_sigma_deg = mounting->sigma_deg;
+}
+
 DeadReckoningResult reconstruct_diver(const SampleGrid& grid, const Site& site,
                                       const DepthEstimate& depth,
                                       const AttitudeStageResult& attitude,
@@ -42,9 +64,10 @@ DeadReckoningResult reconstruct_diver(const SampleGrid& grid, const Site& site,
   input.heading_sigma_deg = attitude.estimate.heading_sigma_deg;
   input.compass_sigma_deg = attitude.compass_heading_sigma_deg;
   input.compass_uncalibrated = attitude.compass_uncalibrated;
+  const std::vector<double> cadence_hz = cadence_per_row(rows.t_s, modes.kicks);
   input.speed_per_stride = horizontal_speed_per_stride(
-      rows.t_s, cadence_per_row(rows.t_s, modes.kicks), depth_or_nan(depth, rows.size()),
-      dr.stride_m, KickSpeedSettings{});
+      rows.t_s, cadence_hz, depth_or_nan(depth, rows.size()), dr.stride_m, KickSpeedSettings{});
+  take_mounting(rows, attitude, cadence_hz, input, notes);
   input.fixes = site.local_fixes();
   if (input.fixes.size() < 2 && !settings.current_given) {
     notes.warnings.push_back(

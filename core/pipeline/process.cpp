@@ -40,6 +40,12 @@ void summarise_position(const PositionStageResult& position, DiveSummary& summar
     summary.current_sigma_en_mps = dr.current_cov.diagonal().cwiseSqrt();
     summary.heading_bias_deg = dr.heading_bias_deg;
     summary.heading_bias_sigma_deg = dr.heading_bias_sigma_deg;
+    if (dr.mount_yaw_prior_sigma_deg > 0.0) {
+      summary.mount_yaw_deg = dr.mount_yaw_deg;
+      summary.mount_yaw_sigma_deg = dr.mount_yaw_sigma_deg;
+      summary.mount_yaw_from_kicks_deg = dr.mount_yaw_prior_deg;
+      summary.mount_yaw_from_kicks_sigma_deg = dr.mount_yaw_prior_sigma_deg;
+    }
   }
   if (position.foot) summary.kicks = position.foot->stance_phases;
 }
@@ -80,7 +86,8 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   r.modes = detect_motion_modes(grid.samples, mode_settings_for(settings.platform));
   r.summary.kicks = r.modes.kicks.size();
   if (!r.modes.features.unavailable.empty()) {
-    r.summary.warnings.push_back(log.source + ": " + r.modes.features.unavailable);  // too slow a log
+    r.summary.warnings.push_back(log.source + ": " +
+                                 r.modes.features.unavailable);  // too slow a log
   }
   report(progress, cancel, 0.6, "position");
   r.position = estimate_grid_position(grid, r.site, r.depth, r.attitude, r.modes, settings);

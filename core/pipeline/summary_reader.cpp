@@ -70,6 +70,12 @@ DiveSummary from_json(const json& j, const std::string& source) {
     s.heading_bias_deg = number(*found, "value", source);
     s.heading_bias_sigma_deg = number(*found, "sigma", source);
   }
+  if (const auto found = j.find("mounting_yaw_deg"); found != j.end()) {
+    s.mount_yaw_deg = number(*found, "value", source);
+    s.mount_yaw_sigma_deg = number(*found, "sigma", source);
+    s.mount_yaw_from_kicks_deg = number(*found, "from_kicks", source);
+    s.mount_yaw_from_kicks_sigma_deg = number(*found, "from_kicks_sigma", source);
+  }
   if (j.contains("depth_sigma_m")) s.depth_sigma_m = number(j, "depth_sigma_m", source);
   s.warnings = words(j, "warnings");
   s.not_estimated = words(j, "not_estimated");

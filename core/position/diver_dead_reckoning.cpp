@@ -12,9 +12,21 @@
 namespace divenav {
 namespace {
 
-using State = Eigen::Matrix<double, 6, 1>;
-using Covariance = Eigen::Matrix<double, 6, 6>;
-enum : int { kEast = 0, kNorth = 1, kCurrentEast = 2, kCurrentNorth = 3, kStride = 4, kBias = 5 };
+constexpr int kStates = 7;
+using State = Eigen::Matrix<double, kStates, 1>;
+using Covariance = Eigen::Matrix<double, kStates, kStates>;
+// kBias: the attitude's slowly varying heading error; kMount: the device's constant yaw in its
+// housing against the swim direction (the motion's estimate is its prior). Only their sum turns
+// the track, but one decays over the dive and the other does not.
+enum : int {
+  kEast = 0,
+  kNorth = 1,
+  kCurrentEast = 2,
+  kCurrentNorth = 3,
+  kStride = 4,
+  kBias = 5,
+  kMount = 6
+};
 constexpr double kUnknownPositionSigma_m = 1e4;
 
 // One filter step's inputs: the stride-free displacement integral over the epoch.
@@ -126,8 +138,8 @@ std::vector<Epoch> make_epochs(const DeadReckoningInput& input, const RowMotion&
     }
     next.dt_s += dt;
     if (i < input.heading_sigma_deg.size() && std::isfinite(input.heading_sigma_deg[i])) {
-      next.heading_variance_rad2 = std::max(
-          next.heading_variance_rad2, std::pow(deg_to_rad(input.heading_sigma_deg[i]), 2));
+      next.heading_variance_rad2 =
+          std::max(next.heading_variance_rad2, std::pow(deg_to_rad(input.heading_sigma_deg[i]), 2));
     }
     if (median_s > 0.0 && dt > gap_threshold_s) {
       if (audit.gaps == 0) audit.first_gap_t_s = input.t_s[i - 1];
@@ -153,16 +165,19 @@ struct Model {
   [[nodiscard]] Covariance jacobian(const State& x, const Epoch& e) const {
     Covariance f = Covariance::Identity();
     f.block<2, 2>(kEast, kCurrentEast) = e.dt_s * Eigen::Matrix2d::Identity();
-    f.block<2, 1>(kEast, kStride) = bias_rotation(x[kBias]) * e.direction_integral;
+    const double turn = x[kBias] + x[kMount];
+    f.block<2, 1>(kEast, kStride) = bias_rotation(turn) * e.direction_integral;
     f.block<2, 1>(kEast, kBias) =
-        x[kStride] * bias_rotation_derivative(x[kBias]) * e.direction_integral;
+        x[kStride] * bias_rotation_derivative(turn) * e.direction_integral;
+    f.block<2, 1>(kEast, kMount) = f.block<2, 1>(kEast, kBias);
     f(kBias, kBias) = std::exp(-e.dt_s / settings.heading_bias_time_constant_s);
     return f;
   }
   [[nodiscard]] State predict(const State& x, const Epoch& e) const {
     State next = x;
-    next.segment<2>(kEast) += x[kStride] * bias_rotation(x[kBias]) * e.direction_integral +
-                              e.dt_s * x.segment<2>(kCurrentEast);
+    next.segment<2>(kEast) +=
+        x[kStride] * bias_rotation(x[kBias] + x[kMount]) * e.direction_integral +
+        e.dt_s * x.segment<2>(kCurrentEast);
     next[kBias] = std::exp(-e.dt_s / settings.heading_bias_time_constant_s) * x[kBias];
     return next;
   }
@@ -186,12 +201,12 @@ struct Model {
 };
 
 void update_with_fix(State& x, Covariance& p, const LocalFix& fix) {
-  Eigen::Matrix<double, 2, 6> h = Eigen::Matrix<double, 2, 6>::Zero();
+  Eigen::Matrix<double, 2, kStates> h = Eigen::Matrix<double, 2, kStates>::Zero();
   h(0, kEast) = 1.0;
   h(1, kNorth) = 1.0;
   const Eigen::Matrix2d s =
       h * p * h.transpose() + fix.sigma_m * fix.sigma_m * Eigen::Matrix2d::Identity();
-  const Eigen::Matrix<double, 6, 2> gain = p * h.transpose() * s.inverse();
+  const Eigen::Matrix<double, kStates, 2> gain = p * h.transpose() * s.inverse();
   x += gain * (fix.position_en_m - h * x);
   // Joseph form keeps P symmetric and positive through large updates.
   const Covariance i_kh = Covariance::Identity() - gain * h;
@@ -359,7 +374,9 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
   }
   if (!input.heading_absolute) {
     if (input.fixes.size() >= 2) {
-      x[kBias] = heading_offset_from_fixes(input, epochs, settings.stride_m);
+      // The fixes give the whole turn of the track; the mounting's prior takes its share.
+      x[kBias] = heading_offset_from_fixes(input, epochs, settings.stride_m) -
+                 deg_to_rad(input.mount_yaw_deg);
       bias_sigma_rad = deg_to_rad(20.0);
     } else {
       result.warnings.push_back(
@@ -369,6 +386,8 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
     }
   }
   p(kBias, kBias) = bias_sigma_rad * bias_sigma_rad;
+  x[kMount] = deg_to_rad(input.mount_yaw_deg);
+  p(kMount, kMount) = std::pow(deg_to_rad(input.mount_yaw_sigma_deg), 2);
   if (input.heading_absolute) added_heading_variance(epochs, bias_sigma_rad);
   const Model model{settings, bias_sigma_rad, settings.stride_m};
   Guard guard;
@@ -383,13 +402,15 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
   result.speed_mps.resize(rows);
   std::size_t k = 0;
   Eigen::Vector2d partial = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d scaled_rotation =
-      pass.filtered[0][kStride] * bias_rotation(pass.filtered[0][kBias]);
+  const auto track_rotation = [](const State& xs) -> Eigen::Matrix2d {
+    return xs[kStride] * bias_rotation(xs[kBias] + xs[kMount]);
+  };
+  Eigen::Matrix2d scaled_rotation = track_rotation(pass.filtered[0]);
   for (std::size_t i = 0; i < rows; ++i) {
     while (k + 1 < epochs.size() && i >= epochs[k + 1].row) {
       ++k;
       partial.setZero();
-      scaled_rotation = pass.filtered[k][kStride] * bias_rotation(pass.filtered[k][kBias]);
+      scaled_rotation = track_rotation(pass.filtered[k]);
     }
     const State& xs = pass.filtered[k];
     if (i > epochs[k].row) partial += displacements[i];
@@ -411,6 +432,10 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
   result.current_cov = final_cov.block<2, 2>(kCurrentEast, kCurrentEast);
   result.heading_bias_deg = rad_to_deg(pass.filtered.front()[kBias]);
   result.heading_bias_sigma_deg = rad_to_deg(std::sqrt(pass.filtered_cov.front()(kBias, kBias)));
+  result.mount_yaw_prior_deg = input.mount_yaw_deg;
+  result.mount_yaw_prior_sigma_deg = input.mount_yaw_sigma_deg;
+  result.mount_yaw_deg = rad_to_deg(pass.filtered.front()[kMount]);
+  result.mount_yaw_sigma_deg = rad_to_deg(std::sqrt(pass.filtered_cov.front()(kMount, kMount)));
   return result;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // The diver's horizontal dead reckoning (docs/position.md): an extended Kalman filter with a
 // Rauch–Tung–Striebel smoother over the state [east, north, current east, current north, stride,
-// heading bias]. Motion: displacement = stride · R(heading bias) · ∫ speed-per-stride · (sin ψ,
-// cos ψ) dt + current · dt. Surface GPS fixes are position measurements; with entry and exit fixes
-// the smoother estimates current and stride and spreads the closing error the way the covariance
-// says. Rests need no special update: no kicks means no speed through the water.
+// heading bias, mounting yaw]. Motion: displacement = stride · R(heading bias + mounting) ·
+// ∫ speed-per-stride · (sin ψ, cos ψ) dt + current · dt. Surface GPS fixes are position
+// measurements; with entry and exit fixes the smoother estimates current and stride and spreads the
+// closing error the way the covariance says. Rests need no special update: no kicks means no speed
+// through the water.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -20,16 +21,20 @@ struct LocalFix {
 
 struct DeadReckoningInput {
   std::vector<double> t_s;
-  std::vector<double> heading_deg;        // direction of travel
-  std::vector<double> speed_per_stride;   // s⁻¹, from the kick speed model
-  std::vector<LocalFix> fixes;            // in the local ENU frame
-  bool heading_absolute = true;           // false without a magnetometer
+  std::vector<double> heading_deg;       // of the device's +x (travel: + mount_yaw_deg)
+  std::vector<double> speed_per_stride;  // s⁻¹, from the kick speed model
+  std::vector<LocalFix> fixes;           // in the local ENU frame
+  bool heading_absolute = true;          // false without a magnetometer
   // Per row: the attitude method's 1σ heading error. The filter's heading-bias state is one
   // slowly varying error for the whole dive; its prior σ is the median of these (a typical
   // row's), combined with the compass calibration's σ below (see heading_bias_prior_deg).
   std::vector<double> heading_sigma_deg;
   double compass_sigma_deg = 0.0;     // what the magnetometer correction may leave, 1σ
   bool compass_uncalibrated = false;  // hard iron unknown: the compass may be off by tens of °
+  // The device's yaw in its housing: travel heading = heading_deg + mount_yaw_deg
+  // (position/mounting_estimate.hpp), with its 1σ; a constant state of the filter.
+  double mount_yaw_deg = 0.0;
+  double mount_yaw_sigma_deg = 0.0;
 };
 
 // The heading-bias prior (1σ, degrees) the filter starts from, from the input's σ: the median
@@ -64,6 +69,10 @@ struct DeadReckoningResult {
   double heading_bias_prior_sigma_deg = 0.0;  // heading_bias_prior_deg of the input
   double heading_bias_deg = 0.0;              // smoothed, at the start of the dive
   double heading_bias_sigma_deg = 0.0;
+  double mount_yaw_deg = 0.0;  // smoothed
+  double mount_yaw_sigma_deg = 0.0;
+  double mount_yaw_prior_deg = 0.0;  // the input's
+  double mount_yaw_prior_sigma_deg = 0.0;
   std::vector<std::string> warnings;
 };
 

@@ -23,6 +23,10 @@ TEST(SummaryReader, RoundTripsEveryField) {
   s.stride_sigma_m = 0.163;
   s.current_en_mps = Eigen::Vector2d(-0.0276, 0.0357);
   s.current_sigma_en_mps = Eigen::Vector2d(0.014, 0.032);
+  s.mount_yaw_deg = -24.6;
+  s.mount_yaw_sigma_deg = 1.4;
+  s.mount_yaw_from_kicks_deg = -24.9;
+  s.mount_yaw_from_kicks_sigma_deg = 1.5;
   s.warnings = {"magnetic declination not given"};
   s.not_estimated = {"depth: no pressure"};
   const DiveSummary r = parse_summary_json(summary_json(s), "summary.json");
@@ -38,6 +42,11 @@ TEST(SummaryReader, RoundTripsEveryField) {
   EXPECT_DOUBLE_EQ(r.final_ellipse.semi_major_m, 7.34);
   EXPECT_DOUBLE_EQ(*r.stride_m, 0.827);
   EXPECT_DOUBLE_EQ(r.current_sigma_en_mps->y(), 0.032);
+  ASSERT_TRUE(r.mount_yaw_deg && r.mount_yaw_from_kicks_sigma_deg);
+  EXPECT_DOUBLE_EQ(*r.mount_yaw_deg, -24.6);
+  EXPECT_DOUBLE_EQ(*r.mount_yaw_sigma_deg, 1.4);
+  EXPECT_DOUBLE_EQ(*r.mount_yaw_from_kicks_deg, -24.9);
+  EXPECT_DOUBLE_EQ(*r.mount_yaw_from_kicks_sigma_deg, 1.5);
   EXPECT_EQ(r.warnings, s.warnings);
   EXPECT_EQ(r.not_estimated, s.not_estimated);
 }
@@ -49,6 +58,7 @@ TEST(SummaryReader, OptionalPartsMayBeAbsent) {
   EXPECT_FALSE(r.origin.has_value());
   EXPECT_FALSE(r.stride_m.has_value());
   EXPECT_FALSE(r.current_en_mps.has_value());
+  EXPECT_FALSE(r.mount_yaw_deg.has_value());
 }
 
 TEST(SummaryReader, MalformedJsonNamesLineAndColumn) {
