@@ -54,6 +54,15 @@ std::string summary_json(const DiveSummary& s) {
                            {"detail", s.declination_detail}};
   }
   if (s.stride_m) json["stride_m"] = {{"value", *s.stride_m}, {"sigma", s.stride_sigma_m.value_or(0.0)}};
+  const auto pair = [&json](const char* key, const std::optional<Eigen::Vector2d>& v) {
+    if (v && json.contains("stride_m")) {
+      json["stride_m"][key] = (*v)(0);
+      json["stride_m"][std::string(key) + "_sigma"] = (*v)(1);
+    }
+  };
+  pair("start", s.stride_start_m);
+  pair("end", s.stride_end_m);
+  pair("prior", s.stride_prior_m);
   if (s.current_en_mps) {
     json["current_mps"] = {{"east", s.current_en_mps->x()},
                            {"north", s.current_en_mps->y()},

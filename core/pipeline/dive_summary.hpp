@@ -23,6 +23,11 @@ struct DiveSummary {
   ErrorEllipse final_ellipse;
   std::optional<double> stride_m;
   std::optional<double> stride_sigma_m;
+  // The dead reckoning's stride at the start and end of the dive and its prior (the fixes moved
+  // it when the posterior differs from the prior).
+  std::optional<Eigen::Vector2d> stride_start_m;  // value, sigma
+  std::optional<Eigen::Vector2d> stride_end_m;
+  std::optional<Eigen::Vector2d> stride_prior_m;
   std::optional<Eigen::Vector2d> current_en_mps;
   std::optional<Eigen::Vector2d> current_sigma_en_mps;
   // The dead reckoning's heading bias (rotation of the compass track onto the fixes), smoothed.

@@ -36,6 +36,9 @@ void summarise_position(const PositionStageResult& position, DiveSummary& summar
     const DeadReckoningResult& dr = *position.diver;
     summary.stride_m = dr.stride_m;
     summary.stride_sigma_m = dr.stride_sigma_m;
+    summary.stride_start_m = Eigen::Vector2d(dr.stride_start.value_m, dr.stride_start.sigma_m);
+    summary.stride_end_m = Eigen::Vector2d(dr.stride_end.value_m, dr.stride_end.sigma_m);
+    summary.stride_prior_m = Eigen::Vector2d(dr.stride_prior.value_m, dr.stride_prior.sigma_m);
     summary.current_en_mps = dr.current_en_mps;
     summary.current_sigma_en_mps = dr.current_cov.diagonal().cwiseSqrt();
     summary.heading_bias_deg = dr.heading_bias_deg;

@@ -59,6 +59,14 @@ DiveSummary from_json(const json& j, const std::string& source) {
   if (const auto found = j.find("stride_m"); found != j.end()) {
     s.stride_m = number(*found, "value", source);
     s.stride_sigma_m = number(*found, "sigma", source);
+    for (const auto& [key, field] :
+         {std::pair{"start", &s.stride_start_m}, std::pair{"end", &s.stride_end_m},
+          std::pair{"prior", &s.stride_prior_m}}) {
+      if (found->contains(key)) {
+        *field = Eigen::Vector2d(number(*found, key, source),
+                                 number(*found, (std::string(key) + "_sigma").c_str(), source));
+      }
+    }
   }
   if (const auto found = j.find("current_mps"); found != j.end()) {
     s.current_en_mps =

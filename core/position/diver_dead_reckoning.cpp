@@ -28,6 +28,7 @@ enum : int {
   kMount = 6
 };
 constexpr double kUnknownPositionSigma_m = 1e4;
+constexpr double kFixChiSquare99 = 9.21;  // χ² with 2 degrees of freedom, 99 %
 
 // One filter step's inputs: the stride-free displacement integral over the epoch.
 struct Epoch {
@@ -200,12 +201,27 @@ struct Model {
   }
 };
 
-void update_with_fix(State& x, Covariance& p, const LocalFix& fix) {
+Eigen::Matrix<double, 2, kStates> position_rows() {
   Eigen::Matrix<double, 2, kStates> h = Eigen::Matrix<double, 2, kStates>::Zero();
   h(0, kEast) = 1.0;
   h(1, kNorth) = 1.0;
-  const Eigen::Matrix2d s =
-      h * p * h.transpose() + fix.sigma_m * fix.sigma_m * Eigen::Matrix2d::Identity();
+  return h;
+}
+
+Eigen::Matrix2d innovation_covariance(const Covariance& p, const LocalFix& fix) {
+  return p.block<2, 2>(kEast, kEast) + fix.sigma_m * fix.sigma_m * Eigen::Matrix2d::Identity();
+}
+
+// The fix's normalised innovation squared νᵀ S⁻¹ ν: χ² with 2 degrees of freedom when the
+// model and its covariance are right.
+double fix_chi_square(const State& x, const Covariance& p, const LocalFix& fix) {
+  const Eigen::Vector2d nu = fix.position_en_m - x.segment<2>(kEast);
+  return nu.dot(innovation_covariance(p, fix).ldlt().solve(nu));
+}
+
+void update_with_fix(State& x, Covariance& p, const LocalFix& fix) {
+  const Eigen::Matrix<double, 2, kStates> h = position_rows();
+  const Eigen::Matrix2d s = innovation_covariance(p, fix);
   const Eigen::Matrix<double, kStates, 2> gain = p * h.transpose() * s.inverse();
   x += gain * (fix.position_en_m - h * x);
   // Joseph form keeps P symmetric and positive through large updates.
@@ -213,12 +229,23 @@ void update_with_fix(State& x, Covariance& p, const LocalFix& fix) {
   p = i_kh * p * i_kh.transpose() + gain * (fix.sigma_m * fix.sigma_m) * gain.transpose();
 }
 
+// A fix the model did not expect (issue 15: "an innovation check at each fix that widens the
+// uncertainty when the model was wrong instead of snapping to the fix").
+struct InconsistentFix {
+  std::size_t fix = 0;
+  double t_s = 0.0;
+  double chi_square = 0.0;  // of the first pass
+  double inflation = 1.0;   // of the process noise since the fix before
+};
+
 struct FilterPass {
   std::vector<State> filtered;
   std::vector<Covariance> filtered_cov;
   std::vector<State> predicted;  // predicted[k] = prediction of epoch k from k-1
   std::vector<Covariance> predicted_cov;
   std::vector<Covariance> transition;  // transition[k] from k-1 to k
+  std::vector<double> fix_chi_square;  // per fix, against the prediction
+  std::vector<std::size_t> fix_epoch;  // per fix
 };
 
 // Where the attitude's heading variance climbs above the bias model's (compass skipped), the
@@ -246,8 +273,10 @@ struct Guard {
   }
 };
 
+// `noise_scale[k]` multiplies epoch k's process noise (the innovation check's inflation).
 FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalFix>& fixes,
-                      const Model& model, State x, Covariance p, Guard& guard) {
+                      const Model& model, const std::vector<double>& noise_scale, State x,
+                      Covariance p, Guard& guard) {
   FilterPass pass;
   std::size_t next_fix = 0;
   const double half_epoch_s = 0.5 / model.settings.epoch_rate_hz;
@@ -255,7 +284,7 @@ FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalF
     if (k > 0) {
       const Covariance f = model.jacobian(x, epochs[k]);
       x = model.predict(x, epochs[k]);
-      p = f * p * f.transpose() + model.noise(epochs[k]);
+      p = f * p * f.transpose() + noise_scale[k] * model.noise(epochs[k]);
       guard.keep(x, p, epochs[k].t_s, "prediction");
       pass.transition.push_back(f);
     } else {
@@ -264,6 +293,8 @@ FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalF
     pass.predicted.push_back(x);
     pass.predicted_cov.push_back(p);
     while (next_fix < fixes.size() && fixes[next_fix].t_s <= epochs[k].t_s + half_epoch_s) {
+      pass.fix_chi_square.push_back(fix_chi_square(x, p, fixes[next_fix]));
+      pass.fix_epoch.push_back(k);
       update_with_fix(x, p, fixes[next_fix]);
       guard.keep(x, p, epochs[k].t_s, "fix update");
       ++next_fix;
@@ -278,18 +309,68 @@ FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalF
 // Joseph-like form P = (I − G F) P_f (I − G F)ᵀ + G (Q + P_s) Gᵀ, equal to the textbook
 // P_f + G (P_s − P_p) Gᵀ but a sum of positive semi-definite terms: the textbook difference of
 // two large matrices loses positive definiteness in long dives (the issue's 1433 s dive).
-void smooth(FilterPass& pass, const std::vector<Epoch>& epochs, const Model& model, Guard& guard) {
+void smooth(FilterPass& pass, const std::vector<Epoch>& epochs, const Model& model,
+            const std::vector<double>& noise_scale, Guard& guard) {
   for (std::size_t k = pass.filtered.size() - 1; k-- > 0;) {
+    const Covariance noise = noise_scale[k + 1] * model.noise(epochs[k + 1]);
     const Covariance& pp = pass.predicted_cov[k + 1];
     const Covariance& f = pass.transition[k + 1];
     const Covariance gain = pp.ldlt().solve(f * pass.filtered_cov[k]).transpose();
     pass.filtered[k] += gain * (pass.filtered[k + 1] - pass.predicted[k + 1]);
     const Covariance reduce = Covariance::Identity() - gain * f;
-    pass.filtered_cov[k] =
-        reduce * pass.filtered_cov[k] * reduce.transpose() +
-        gain * (model.noise(epochs[k + 1]) + pass.filtered_cov[k + 1]) * gain.transpose();
+    pass.filtered_cov[k] = reduce * pass.filtered_cov[k] * reduce.transpose() +
+                           gain * (noise + pass.filtered_cov[k + 1]) * gain.transpose();
     guard.keep(pass.filtered[k], pass.filtered_cov[k], epochs[k].t_s, "smoother");
   }
+}
+
+// The epoch by which half of the dive's kicking distance (per unit stride) is swum: where the
+// summary reads "the" stride of a dive along which it may change.
+std::size_t middle_of_kicking(const std::vector<Epoch>& epochs) {
+  double total = 0.0;
+  for (const Epoch& e : epochs) total += e.direction_integral.norm();
+  double so_far = 0.0;
+  for (std::size_t k = 0; k < epochs.size(); ++k) {
+    so_far += epochs[k].direction_integral.norm();
+    if (so_far >= 0.5 * total) return k;
+  }
+  return epochs.size() / 2;
+}
+
+// The innovation check (issue 15: "an innovation check at each fix that widens the uncertainty
+// when the model was wrong instead of snapping to the fix"). A fix beyond the χ²(2) 99 % point
+// says the model went wrong since the fix before by more than its covariance allowed. The
+// process noise of that span is scaled up until the fix is a typical one (χ² ≈ 2) and the
+// filter rerun, so that the smoother spreads the correction along the span and widens its
+// ellipses, rather than bending the track onto the fix at the last moment or dropping the fix.
+FilterPass filter_with_innovation_check(const std::vector<Epoch>& epochs,
+                                        const std::vector<LocalFix>& fixes, const Model& model,
+                                        const State& x, const Covariance& p, Guard& guard,
+                                        std::vector<double>& noise_scale,
+                                        std::vector<InconsistentFix>& inconsistent) {
+  constexpr int kPasses = 6;
+  noise_scale.assign(epochs.size(), 1.0);
+  FilterPass pass = run_filter(epochs, fixes, model, noise_scale, x, p, guard);
+  for (std::size_t j = 0; j < pass.fix_chi_square.size(); ++j) {
+    if (pass.fix_chi_square[j] > kFixChiSquare99)
+      inconsistent.push_back({j, fixes[j].t_s, pass.fix_chi_square[j], 1.0});
+  }
+  for (int round = 0; round < kPasses && !inconsistent.empty(); ++round) {
+    bool changed = false;
+    for (InconsistentFix& bad : inconsistent) {
+      const double chi_square = pass.fix_chi_square[bad.fix];
+      if (chi_square < 2.5) continue;
+      const std::size_t to = pass.fix_epoch[bad.fix];
+      const std::size_t from = bad.fix > 0 ? pass.fix_epoch[bad.fix - 1] + 1 : 1;
+      const double factor = std::min(chi_square / 2.0, 1e4);
+      for (std::size_t k = from; k <= to; ++k) noise_scale[k] *= factor;
+      bad.inflation *= factor;
+      changed = true;
+    }
+    if (!changed) break;
+    pass = run_filter(epochs, fixes, model, noise_scale, x, p, guard);
+  }
+  return pass;
 }
 
 // Without a compass the track's orientation is unknown; two fixes fix it: rotate the dead
@@ -391,9 +472,22 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
   if (input.heading_absolute) added_heading_variance(epochs, bias_sigma_rad);
   const Model model{settings, bias_sigma_rad, settings.stride_m};
   Guard guard;
-  FilterPass pass = run_filter(epochs, input.fixes, model, x, p, guard);
-  if (settings.smooth) smooth(pass, epochs, model, guard);
+  std::vector<double> noise_scale;
+  std::vector<InconsistentFix> inconsistent;
+  FilterPass pass = filter_with_innovation_check(epochs, input.fixes, model, x, p, guard,
+                                                 noise_scale, inconsistent);
+  if (settings.smooth) smooth(pass, epochs, model, noise_scale, guard);
   report(audit, guard, result.warnings);
+  for (const InconsistentFix& fix : inconsistent) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "dead reckoning: the fix at t = %.1f s disagrees with the dead reckoning "
+                  "(chi-square %.1f, 99 %% point 9.2): the model's noise since the fix before "
+                  "was inflated %.1f-fold rather than the fix trusted or dropped",
+                  fix.t_s, fix.chi_square, fix.inflation);
+    result.warnings.emplace_back(text);
+  }
+  result.inconsistent_fixes = inconsistent.size();
 
   // Rows between epochs: the epoch's own motion model carried forward with its estimates.
   const std::size_t rows = input.t_s.size();
@@ -426,8 +520,16 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
   }
   const State& final_state = pass.filtered.back();
   const Covariance& final_cov = pass.filtered_cov.back();
-  result.stride_m = final_state[kStride];
-  result.stride_sigma_m = std::sqrt(final_cov(kStride, kStride));
+  const auto stride_at = [&pass](std::size_t k) {
+    return StrideEstimate{pass.filtered[k][kStride],
+                          std::sqrt(pass.filtered_cov[k](kStride, kStride))};
+  };
+  result.stride_prior = {settings.stride_m, settings.stride_sigma_m};
+  result.stride_start = stride_at(0);
+  result.stride_end = stride_at(epochs.size() - 1);
+  const StrideEstimate middle = stride_at(middle_of_kicking(epochs));
+  result.stride_m = middle.value_m;
+  result.stride_sigma_m = middle.sigma_m;
   result.current_en_mps = final_state.segment<2>(kCurrentEast);
   result.current_cov = final_cov.block<2, 2>(kCurrentEast, kCurrentEast);
   result.heading_bias_deg = rad_to_deg(pass.filtered.front()[kBias]);

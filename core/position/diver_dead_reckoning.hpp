@@ -44,12 +44,19 @@ inline constexpr double kUncalibratedCompassSigma_deg = 25.0;
 [[nodiscard]] double heading_bias_prior_deg(const DeadReckoningInput& input);
 
 struct DeadReckoningSettings {
-  double stride_m = 0.85;               // prior distance per kick cycle
-  double stride_sigma_m = 0.17;         // prior 1σ (20 %: a diver we know nothing about)
-  double stride_walk_m_per_rts = 5e-4;  // stride drift over the dive, m/√s
+  double stride_m = 0.85;        // prior distance per kick cycle
+  double stride_sigma_m = 0.17;  // prior 1σ (20 %: a diver we know nothing about)
+  // Stride drift over the dive, m/√s: divers' kick length changes with fatigue and trim by
+  // 6–15 % over a dive (issue 15's field conditions); a walk whose 1σ over a 40-minute dive is
+  // 10 % of the prior stride: 0.085 m / √2400 s.
+  double stride_walk_m_per_rts = 1.7e-3;
   Eigen::Vector2d current_en_mps = Eigen::Vector2d::Zero();  // prior mean
   double current_sigma_mps = 0.1;                            // prior 1σ per axis
-  double current_walk_mps_per_rts = 2e-4;                    // m/s/√s
+  // Current drift, m/s/√s: a semi-diurnal tidal stream of amplitude 0.5 m/s changes by up to
+  // 2π·0.5/44700 s ≈ 7·10⁻⁵ m/s² (0.17 m/s in 40 minutes at mid-tide), and a diver crossing a
+  // reef or a wreck's lee meets eddies of the same order: a walk whose 1σ over a 40-minute dive
+  // is 0.1 m/s per axis, 0.1 / √2400 s.
+  double current_walk_mps_per_rts = 2e-3;
   double heading_bias_time_constant_s = 900.0;
   double speed_noise_mps_per_rthz = 0.02;  // white error of the speed model
   double epoch_rate_hz = 10.0;             // filter rate (the IMU grid is summed into epochs)
@@ -58,12 +65,22 @@ struct DeadReckoningSettings {
   bool smooth = true;                      // false: forward filter only (real-time view)
 };
 
+struct StrideEstimate {
+  double value_m = 0.0;
+  double sigma_m = 0.0;
+};
+
 struct DeadReckoningResult {
   std::vector<Eigen::Vector2d> position_en_m;  // one per input row
   std::vector<Eigen::Matrix2d> cov_en_m2;
   std::vector<double> speed_mps;  // horizontal speed through the water
+  // The stride is a random walk: smoothed where half the dive's kicking is done (stride_m), at
+  // the start and at the end; the prior beside them shows what the fixes could tell.
   double stride_m = 0.0;
   double stride_sigma_m = 0.0;
+  StrideEstimate stride_start;
+  StrideEstimate stride_end;
+  StrideEstimate stride_prior;
   Eigen::Vector2d current_en_mps = Eigen::Vector2d::Zero();
   Eigen::Matrix2d current_cov = Eigen::Matrix2d::Zero();
   double heading_bias_prior_sigma_deg = 0.0;  // heading_bias_prior_deg of the input
@@ -71,7 +88,8 @@ struct DeadReckoningResult {
   double heading_bias_sigma_deg = 0.0;
   double mount_yaw_deg = 0.0;  // smoothed
   double mount_yaw_sigma_deg = 0.0;
-  double mount_yaw_prior_deg = 0.0;  // the input's
+  std::size_t inconsistent_fixes = 0;  // beyond the χ²(2) 99 % point: covariance inflated
+  double mount_yaw_prior_deg = 0.0;    // the input's
   double mount_yaw_prior_sigma_deg = 0.0;
   std::vector<std::string> warnings;
 };

@@ -32,6 +32,9 @@ DeadReckoningSettings exact_settings() {
   settings.stride_m = 0.9;
   settings.stride_sigma_m = 0.0;
   settings.current_sigma_mps = 0.0;
+  // Known and constant: no walks, so that a gap's added variance is the gap's alone.
+  settings.stride_walk_m_per_rts = 0.0;
+  settings.current_walk_mps_per_rts = 0.0;
   settings.smooth = false;
   return settings;
 }
