@@ -51,7 +51,11 @@ struct DeadReckoningSettings {
   // 10 % of the prior stride: 0.085 m / √2400 s.
   double stride_walk_m_per_rts = 1.7e-3;
   Eigen::Vector2d current_en_mps = Eigen::Vector2d::Zero();  // prior mean
-  double current_sigma_mps = 0.1;                            // prior 1σ per axis
+  // Prior 1σ per axis: tidal streams at dive sites run to 0.5 m/s and more (divers plan around
+  // slack water); 0.2 m/s. With 0.1 m/s (before issue 15) a current of 0.15 m/s was a 1.5σ
+  // surprise, and beside the current's walk the smoother then gave a constant current's drift
+  // to the walk (RMS 1.22 % against 0.94 % on development seeds 1–4 with 0.15 m/s).
+  double current_sigma_mps = 0.2;
   // Current drift, m/s/√s: a semi-diurnal tidal stream of amplitude 0.5 m/s changes by up to
   // 2π·0.5/44700 s ≈ 7·10⁻⁵ m/s² (0.17 m/s in 40 minutes at mid-tide), and a diver crossing a
   // reef or a wreck's lee meets eddies of the same order: a walk whose 1σ over a 40-minute dive

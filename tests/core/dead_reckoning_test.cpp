@@ -65,6 +65,9 @@ TEST(DeadReckoning, TwoFixesRecoverStrideAndCurrentDirectionally) {
   input.heading_sigma_deg.assign(input.t_s.size(), 1.0);
   DeadReckoningSettings settings;
   settings.stride_m = 0.8;
+  // A site whose current is known to 0.1 m/s (the default 0.2 m/s leaves the stride less told:
+  // 0.87 m here).
+  settings.current_sigma_mps = 0.1;
   const DeadReckoningResult result = reconstruct_dive(input, settings);
   EXPECT_NEAR(result.position_en_m.back().x(), position.x(), 3.0);
   EXPECT_NEAR(result.position_en_m.back().y(), position.y(), 3.0);
