@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The navigation figures of issue 15's table on the simulator's model families, held out from
 # development, written to docs/benchmarks-field.md:
-#   development (tuning) set: families standard and gaps, seeds 1–10 (what the numerics and the
-#     gap model were checked on while writing them);
+#   development (tuning) set: families standard and gaps, seeds 1–10 (session 3: the numerics and
+#     the gap model); standard, askew, varying and field, seeds 1–16 (session 4: the mounting
+#     state, the stride and current walks, the innovation check);
 #   held-out set, reported here: every family (standard, askew, varying, gaps, anomaly, field,
 #     drag, drag-field; docs/simulator.md) on seeds $FIRST_SEED.. never used while developing.
 # Each line is `divenav evaluate --family F`: dives reconstructed with entry + exit fixes and with
@@ -33,8 +34,8 @@ trap 'rm -f "$tmp"' EXIT
   echo
   echo "Written by \`scripts/field_figures.sh\` (commit \`$commit\`$dirty); rerun it to check."
   echo "Seeds $FIRST_SEED–$((FIRST_SEED + SEEDS - 1)), ${DURATION_S} s dives at 50 Hz, grades $GRADES."
-  echo "The families are described in [simulator.md](simulator.md); development used only the"
-  echo "families standard and gaps on seeds 1–10. Columns as in [benchmarks.md](benchmarks.md):"
+  echo "The families are described in [simulator.md](simulator.md); development used the families"
+  echo "standard, gaps, askew, varying and field on seeds 1–16. Columns as in [benchmarks.md](benchmarks.md):"
   echo "RMS error over all rows as % of the true horizontal path, coverage = fraction of rows whose"
   echo "truth lies inside the 95 % ellipse (aim 0.90–0.98; field conditions 0.85–0.99), heading RMS"
   echo "of the device's heading against the truth."
