@@ -54,6 +54,15 @@ std::string summary_json(const DiveSummary& s) {
                            {"detail", s.declination_detail}};
   }
   if (s.stride_m) json["stride_m"] = {{"value", *s.stride_m}, {"sigma", s.stride_sigma_m.value_or(0.0)}};
+  const auto pair = [&json](const char* key, const std::optional<Eigen::Vector2d>& v) {
+    if (v && json.contains("stride_m")) {
+      json["stride_m"][key] = (*v)(0);
+      json["stride_m"][std::string(key) + "_sigma"] = (*v)(1);
+    }
+  };
+  pair("start", s.stride_start_m);
+  pair("end", s.stride_end_m);
+  pair("prior", s.stride_prior_m);
   if (s.current_en_mps) {
     json["current_mps"] = {{"east", s.current_en_mps->x()},
                            {"north", s.current_en_mps->y()},
@@ -63,6 +72,12 @@ std::string summary_json(const DiveSummary& s) {
   if (s.heading_bias_deg) {
     json["heading_bias_deg"] = {{"value", *s.heading_bias_deg},
                                 {"sigma", s.heading_bias_sigma_deg.value_or(0.0)}};
+  }
+  if (s.mount_yaw_deg) {
+    json["mounting_yaw_deg"] = {{"value", *s.mount_yaw_deg},
+                                {"sigma", s.mount_yaw_sigma_deg.value_or(0.0)},
+                                {"from_kicks", s.mount_yaw_from_kicks_deg.value_or(0.0)},
+                                {"from_kicks_sigma", s.mount_yaw_from_kicks_sigma_deg.value_or(0.0)}};
   }
   if (s.depth_sigma_m) json["depth_sigma_m"] = *s.depth_sigma_m;
   return json.dump(2) + "\n";

@@ -37,10 +37,19 @@ void summarise_position(const PositionStageResult& position, DiveSummary& summar
     const DeadReckoningResult& dr = *position.diver;
     summary.stride_m = dr.stride_m;
     summary.stride_sigma_m = dr.stride_sigma_m;
+    summary.stride_start_m = Eigen::Vector2d(dr.stride_start.value_m, dr.stride_start.sigma_m);
+    summary.stride_end_m = Eigen::Vector2d(dr.stride_end.value_m, dr.stride_end.sigma_m);
+    summary.stride_prior_m = Eigen::Vector2d(dr.stride_prior.value_m, dr.stride_prior.sigma_m);
     summary.current_en_mps = dr.current_en_mps;
     summary.current_sigma_en_mps = dr.current_cov.diagonal().cwiseSqrt();
     summary.heading_bias_deg = dr.heading_bias_deg;
     summary.heading_bias_sigma_deg = dr.heading_bias_sigma_deg;
+    if (dr.mount_yaw_prior_sigma_deg > 0.0) {
+      summary.mount_yaw_deg = dr.mount_yaw_deg;
+      summary.mount_yaw_sigma_deg = dr.mount_yaw_sigma_deg;
+      summary.mount_yaw_from_kicks_deg = dr.mount_yaw_prior_deg;
+      summary.mount_yaw_from_kicks_sigma_deg = dr.mount_yaw_prior_sigma_deg;
+    }
   }
   if (position.foot) summary.kicks = position.foot->stance_phases;
 }

@@ -59,6 +59,14 @@ DiveSummary from_json(const json& j, const std::string& source) {
   if (const auto found = j.find("stride_m"); found != j.end()) {
     s.stride_m = number(*found, "value", source);
     s.stride_sigma_m = number(*found, "sigma", source);
+    for (const auto& [key, field] :
+         {std::pair{"start", &s.stride_start_m}, std::pair{"end", &s.stride_end_m},
+          std::pair{"prior", &s.stride_prior_m}}) {
+      if (found->contains(key)) {
+        *field = Eigen::Vector2d(number(*found, key, source),
+                                 number(*found, (std::string(key) + "_sigma").c_str(), source));
+      }
+    }
   }
   if (const auto found = j.find("current_mps"); found != j.end()) {
     s.current_en_mps =
@@ -69,6 +77,12 @@ DiveSummary from_json(const json& j, const std::string& source) {
   if (const auto found = j.find("heading_bias_deg"); found != j.end()) {
     s.heading_bias_deg = number(*found, "value", source);
     s.heading_bias_sigma_deg = number(*found, "sigma", source);
+  }
+  if (const auto found = j.find("mounting_yaw_deg"); found != j.end()) {
+    s.mount_yaw_deg = number(*found, "value", source);
+    s.mount_yaw_sigma_deg = number(*found, "sigma", source);
+    s.mount_yaw_from_kicks_deg = number(*found, "from_kicks", source);
+    s.mount_yaw_from_kicks_sigma_deg = number(*found, "from_kicks_sigma", source);
   }
   if (j.contains("depth_sigma_m")) s.depth_sigma_m = number(j, "depth_sigma_m", source);
   s.warnings = words(j, "warnings");
