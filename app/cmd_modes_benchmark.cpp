@@ -12,6 +12,7 @@
 #include "eval/simulated_mode_score.hpp"
 #include "seed_range.hpp"
 #include "sim/field_conditions.hpp"
+#include "sim/scenario.hpp"
 #include "sim/sensor_grade.hpp"
 
 namespace divenav::cli {
@@ -57,13 +58,7 @@ int run_modes_benchmark(const ModesBenchmarkOptions& o) {
   ModeScore total;
   for (std::uint64_t seed = seeds.first; seed <= seeds.last; ++seed) {
     settings.scenario.seed = seed;
-    if (const auto& name = o.family) {
-      if (o.scenario != "dive")
-        throw std::invalid_argument("--family applies to the dive scenario only");
-      const ModelFamily family = draw_model_family(*name, seed, o.duration_s);
-      settings.scenario.field = family.conditions;
-      settings.scenario.current_en_mps = family.start_current_en_mps;
-    }
+    if (const auto& name = o.family) apply_model_family(settings.scenario, *name);
     const ModeScore score = score_simulated_modes(settings);
     if (o.verbose) {
       std::printf("seed %llu: accuracy %.2f%%, kicks %ld of %ld\n",

@@ -64,14 +64,9 @@ int run_simulate(const SimulateOptions& o) {
   settings.scenario.name = o.scenario;
   settings.scenario.seed = o.seed;
   settings.scenario.duration_s = o.duration_s;
+  if (const auto& name = o.family) apply_model_family(settings.scenario, *name);
+  // A given current wins over the family's.
   if (const auto& current = o.current) settings.scenario.current_en_mps = parse_current(*current);
-  if (const auto& name = o.family) {
-    if (o.scenario != "dive")
-      throw std::invalid_argument("--family applies to the dive scenario only");
-    const ModelFamily family = draw_model_family(*name, o.seed, o.duration_s);
-    settings.scenario.field = family.conditions;
-    if (!o.current) settings.scenario.current_en_mps = family.start_current_en_mps;
-  }
   settings.rate_hz = o.rate_hz;
   settings.grade = o.grade;
   settings.with_magnetometer = !o.no_mag;

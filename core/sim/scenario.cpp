@@ -19,4 +19,12 @@ Scenario make_scenario(const ScenarioSettings& settings) {
                               "' (known: static, circle, straight, corridor, dive)");
 }
 
+void apply_model_family(ScenarioSettings& settings, const std::string& family) {
+  if (settings.name != "dive")
+    throw std::invalid_argument("--family applies to the dive scenario only");
+  const ModelFamily drawn = draw_model_family(family, settings.seed, settings.duration_s);
+  settings.field = drawn.conditions;
+  settings.current_en_mps = drawn.start_current_en_mps;
+}
+
 }  // namespace divenav

@@ -34,6 +34,11 @@ struct Scenario {
 // Throws std::invalid_argument for an unknown name or a duration the scenario cannot fill.
 [[nodiscard]] Scenario make_scenario(const ScenarioSettings& settings);
 
+// The dive of a model family (`divenav simulate --family`): the family's conditions drawn from the
+// settings' seed and duration, and the current its dives start with. Throws std::invalid_argument
+// for an unknown family or a scenario other than the dive.
+void apply_model_family(ScenarioSettings& settings, const std::string& family);
+
 // Individual generators (scenario.cpp dispatches).
 [[nodiscard]] Scenario make_static_scenario(const ScenarioSettings& settings);
 [[nodiscard]] Scenario make_circle_scenario(const ScenarioSettings& settings);

@@ -29,9 +29,7 @@ double coverage_over_dives(const std::string& family, std::initializer_list<std:
     simulation.scenario.name = "dive";
     simulation.scenario.seed = seed;
     simulation.scenario.duration_s = kDuration_s;
-    const ModelFamily drawn = draw_model_family(family, seed, kDuration_s);
-    simulation.scenario.field = drawn.conditions;
-    simulation.scenario.current_en_mps = drawn.start_current_en_mps;
+    apply_model_family(simulation.scenario, family);
     simulation.grade = seed % 2 ? "phone" : "mems-good";
     simulation.rate_hz = 12.5;
     const Simulation sim = simulate(simulation);

@@ -14,12 +14,10 @@ namespace {
 Simulation run_family(const std::string& family_name, std::uint64_t seed,
                       const std::string& grade = "ideal", double duration_s = 900.0,
                       double rate_hz = 20.0) {
-  const ModelFamily family = draw_model_family(family_name, seed, duration_s);
   SimulationSettings settings;
   settings.scenario.seed = seed;
   settings.scenario.duration_s = duration_s;
-  settings.scenario.field = family.conditions;
-  settings.scenario.current_en_mps = family.start_current_en_mps;
+  apply_model_family(settings.scenario, family_name);
   settings.grade = grade;
   settings.rate_hz = rate_hz;
   return simulate(settings);

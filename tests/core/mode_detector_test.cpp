@@ -119,8 +119,7 @@ TEST(ModeDetector, SimulatedDive) {
 // read as kicks (docs/benchmarks.md, "Motion modes").
 TEST(ModeDetector, KickAndGlideBursts) {
   SimulationSettings settings = test::simulation_settings("dive", "phone", 600.0, 100.0, 207);
-  const ModelFamily family = draw_model_family("kick-glide", 207, 600.0);
-  settings.scenario.field = family.conditions;
+  apply_model_family(settings.scenario, "kick-glide");
   const ModeScore score = score_simulated_modes(settings);
   EXPECT_GT(score.accuracy(), 0.86);
   EXPECT_GT(score.recall(MotionMode::glide), 0.65);
