@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 #include "signal/moving_window.hpp"
 
@@ -76,18 +77,29 @@ void refine_kick_edges(const ModeFeatures& f, const ModeSettings& s,
 // so a pause's edges sit where the activity crosses about half the level.
 void split_kick_runs_at_pauses(const ModeFeatures& f, const ModeSettings& s,
                                std::vector<MotionMode>& labels) {
+  const std::vector<double>& activity = f.accel_activity_mps2;
   const auto half = static_cast<std::size_t>(0.5 * s.kick_edge_window_s * f.rate_hz);
   std::vector<double> window;
+  std::deque<std::size_t> maxima;  // the window's frames in order, activity decreasing
   for (const Run& run : runs_of(labels)) {
     if (run.mode != MotionMode::kick) continue;
+    maxima.clear();
+    std::size_t next = run.first;  // the first frame not yet in the window
     for (std::size_t i = run.first; i < run.end; ++i) {
       const std::size_t lo = i >= run.first + half ? i - half : run.first;
       const std::size_t hi = std::min(run.end, i + half + 1);
-      window.assign(f.accel_activity_mps2.begin() + static_cast<std::ptrdiff_t>(lo),
-                    f.accel_activity_mps2.begin() + static_cast<std::ptrdiff_t>(hi));
+      for (; next < hi; ++next) {
+        while (!maxima.empty() && activity[maxima.back()] <= activity[next]) maxima.pop_back();
+        maxima.push_back(next);
+      }
+      while (maxima.front() < lo) maxima.pop_front();
+      // The 80th percentile is at most the window's maximum: most kicking frames need no sort.
+      if (activity[i] >= s.kick_pause_fraction * activity[maxima.front()]) continue;
+      window.assign(activity.begin() + static_cast<std::ptrdiff_t>(lo),
+                    activity.begin() + static_cast<std::ptrdiff_t>(hi));
       const auto at = window.begin() + static_cast<std::ptrdiff_t>(0.8 * (window.size() - 1));
       std::nth_element(window.begin(), at, window.end());
-      if (f.accel_activity_mps2[i] < s.kick_pause_fraction * *at) labels[i] = MotionMode::rest;
+      if (activity[i] < s.kick_pause_fraction * *at) labels[i] = MotionMode::rest;
     }
   }
 }
