@@ -76,8 +76,10 @@ std::optional<double> given_offset(const MergeSettings& settings, const std::str
   return std::nullopt;
 }
 
-SourceAlignment align(const SensorLog& imu, std::optional<double> imu_start, const DiveFile& file,
-                      const DiveRecord& dive, const MergeSettings& settings, double& nominal_s) {
+// `imu_depth_m`: the log's depth per row (imu_depth), computed once for every computer.
+SourceAlignment align(const SensorLog& imu, const std::vector<double>& imu_depth_m,
+                      std::optional<double> imu_start, const DiveFile& file, const DiveRecord& dive,
+                      const MergeSettings& settings, double& nominal_s) {
   SourceAlignment alignment;
   alignment.source = file.source;
   const bool clocks_known = imu_start && dive.start_utc_s;
@@ -88,7 +90,7 @@ SourceAlignment align(const SensorLog& imu, std::optional<double> imu_start, con
     return alignment;
   }
   std::vector<double> ref_t, ref_v, dc_t, dc_v, all_t, all_v;
-  drop_missing(imu.t_s, imu_depth(imu), ref_t, ref_v);
+  drop_missing(imu.t_s, imu_depth_m, ref_t, ref_v);
   for (const DiveSample& s : dive.samples) {
     all_t.push_back(s.t_s);
     all_v.push_back(s.depth_m);
@@ -220,7 +222,8 @@ MergedLog merge_sources(SensorLog imu, std::optional<double> imu_start_utc_s,
                         const MergeSettings& settings) {
   MergedLog merged;
   const bool imu_has_depth = imu.has_depth() || imu.has_pressure();
-  const double imu_sigma_m = imu_has_depth ? depth_sigma_1hz_m(imu.t_s, imu_depth(imu))
+  const std::vector<double> imu_depth_m = imu_depth(imu);
+  const double imu_sigma_m = imu_has_depth ? depth_sigma_1hz_m(imu.t_s, imu_depth_m)
                                            : std::numeric_limits<double>::infinity();
   merged.sources.push_back({imu.source, 0.0, std::nullopt, false, imu_sigma_m});
   double best_sigma_m = imu_sigma_m;
@@ -229,7 +232,8 @@ MergedLog merge_sources(SensorLog imu, std::optional<double> imu_start_utc_s,
   for (const auto& [file, dive_number] : computers) {
     const DiveRecord& dive = pick_dive(file, dive_number);
     double nominal_s = 0.0;
-    SourceAlignment alignment = align(imu, imu_start_utc_s, file, dive, settings, nominal_s);
+    SourceAlignment alignment =
+        align(imu, imu_depth_m, imu_start_utc_s, file, dive, settings, nominal_s);
     const double shift_s = nominal_s + alignment.clock_offset_s;
     Profile profile = computer_profile(dive, shift_s);
     add_computer_fixes_and_temperature(imu, dive, profile, shift_s);
