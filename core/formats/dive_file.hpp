@@ -48,6 +48,15 @@ struct RoutePoint {
   double speed_mps = 0.0;   // NaN when the device does not log one
 };
 
+// A device's re-fix at the surface (a scooter console's GPS): the jump it made, which the reader
+// takes out of the route so the route stays continuous. The jumps so far are the drift the route
+// had accumulated since its start.
+struct RouteRefix {
+  double t_s = 0.0;
+  double north_m = 0.0;
+  double east_m = 0.0;
+};
+
 struct DiveRecord {
   std::optional<double> start_utc_s;  // Unix seconds; nullopt when the file gives no clock time
   bool start_is_local = false;  // the file writes a wall-clock time without zone (taken as UTC)
@@ -58,6 +67,9 @@ struct DiveRecord {
   std::vector<DiveFix> fixes;
   std::vector<DiveEvent> events;
   std::vector<RoutePoint> route;
+  std::vector<RouteRefix> route_refixes;
+  // When the device's route stops being the diver's (Suunto: the surfacing); nullopt = its end.
+  std::optional<double> route_end_s;
   std::optional<double> declared_duration_s;      // the file's own figure, for comparison
   std::optional<double> declared_max_depth_m;     // the file's own figure, for comparison
   std::optional<double> declared_route_length_m;  // Suunto DiveRouteDistance, Seacraft Distance

@@ -1,7 +1,6 @@
 #include "formats/route_track.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -12,21 +11,8 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Suunto logs keep routing after the diver surfaced (Ocean logs pull the route back to the start
-// then; docs/formats.md): the route ends at the last switch of DiveState to "Recovering" that no
-// "Diving" follows.
-std::optional<double> surfacing_time_s(const DiveRecord& dive) {
-  std::optional<double> surfaced;
-  for (const DiveEvent& event : dive.events) {
-    if (event.name != "DiveState") continue;
-    if (event.value == "\"Recovering\"") surfaced = event.t_s;
-    if (event.value == "\"Diving\"") surfaced.reset();
-  }
-  return surfaced;
-}
-
-std::vector<RoutePoint> route_until_surfacing(const DiveRecord& dive) {
-  const std::optional<double> end = surfacing_time_s(dive);
+std::vector<RoutePoint> route_until_its_end(const DiveRecord& dive) {
+  const std::optional<double>& end = dive.route_end_s;
   std::vector<RoutePoint> route;
   for (const RoutePoint& p : dive.route) {
     if (!end || p.t_s <= *end || route.empty()) route.push_back(p);
@@ -61,19 +47,14 @@ FixesInFrame fixes_in_frame(const DiveRecord& dive, const std::vector<RoutePoint
     return out;
   }
   // Without a geographic fix the frame is the route's start, and a re-fix jump is the drift
-  // accumulated since then: true position = route + the jumps so far (seacraft_csv.hpp).
+  // accumulated since then: true position = route + the jumps so far (dive_file.hpp).
   Eigen::Vector2d jumps_en_m = Eigen::Vector2d::Zero();
-  for (const DiveEvent& event : dive.events) {
-    double north_m = 0.0;
-    double east_m = 0.0;
-    if (event.name != "gps-refix" ||
-        std::sscanf(event.value.c_str(), "north_m=%lf east_m=%lf", &north_m, &east_m) != 2)
-      continue;
-    jumps_en_m += Eigen::Vector2d(east_m, north_m);
-    for (std::size_t i = 0; i < route.size(); ++i) {
-      if (route[i].t_s < event.t_s) continue;
+  for (const RouteRefix& refix : dive.route_refixes) {
+    jumps_en_m += Eigen::Vector2d(refix.east_m, refix.north_m);
+    for (const RoutePoint& point : route) {
+      if (point.t_s < refix.t_s) continue;
       out.fixes.push_back(
-          {event.t_s, Eigen::Vector2d(route[i].east_m, route[i].north_m) + jumps_en_m, false});
+          {refix.t_s, Eigen::Vector2d(point.east_m, point.north_m) + jumps_en_m, false});
       break;
     }
   }
@@ -85,7 +66,7 @@ FixesInFrame fixes_in_frame(const DiveRecord& dive, const std::vector<RoutePoint
 RouteTrack corrected_route_track(const DiveRecord& dive, const RouteDriftPrior& prior) {
   RouteTrack out;
   if (dive.route.empty()) return out;
-  const std::vector<RoutePoint> route = route_until_surfacing(dive);
+  const std::vector<RoutePoint> route = route_until_its_end(dive);
   std::vector<double> t_s(route.size());
   std::vector<Eigen::Vector2d> route_en_m(route.size());
   for (std::size_t i = 0; i < route.size(); ++i) {

@@ -104,6 +104,7 @@ void SeacraftParser::take_out_refix(RoutePoint& point) {
   char value[96];
   std::snprintf(value, sizeof value, "north_m=%.2f east_m=%.2f", jump_north_m, jump_east_m);
   dive_.events.push_back({point.t_s, "gps-refix", value});
+  dive_.route_refixes.push_back({point.t_s, jump_north_m, jump_east_m});
 }
 
 void SeacraftParser::read_row() {

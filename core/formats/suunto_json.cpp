@@ -84,6 +84,19 @@ void SuuntoParser::find_start(const json& samples) {
   if (std::isnan(start_s_) && !samples.empty()) start_s_ = time_of(samples[0], 0);
 }
 
+// Suunto logs keep routing after the diver surfaced (Ocean logs pull the route back to its start
+// then; docs/formats.md): the diver's route ends at the last switch of DiveState to "Recovering"
+// that no "Diving" follows.
+std::optional<double> surfacing_time_s(const std::vector<DiveEvent>& events) {
+  std::optional<double> surfaced;
+  for (const DiveEvent& event : events) {
+    if (event.name != "DiveState") continue;
+    if (event.value == "\"Recovering\"") surfaced = event.t_s;
+    if (event.value == "\"Diving\"") surfaced.reset();
+  }
+  return surfaced;
+}
+
 void SuuntoParser::read_events(const json& sample, double t_s) {
   if (const auto it = sample.find("DiveEvents"); it != sample.end() && it->is_object()) {
     for (const auto& [name, value] : it->items()) dive_.events.push_back({t_s, name, value.dump()});
@@ -172,6 +185,7 @@ DiveFile SuuntoParser::run() {
   offsets_ = json_array_element_offsets(text_, "Samples");
   find_start(*samples);
   for (std::size_t i = 0; i < samples->size(); ++i) read_sample((*samples)[i], i);
+  dive_.route_end_s = surfacing_time_s(dive_.events);
   if (!std::isnan(start_s_)) dive_.start_utc_s = start_s_;
   return one_dive_file("suunto-json", source_, std::move(dive_));
 }

@@ -146,6 +146,9 @@ TEST(FormatsWritten, SeacraftSurfaceRefixIsTakenOutOfTheRoute) {
   ASSERT_EQ(dive.events.size(), 1u);
   EXPECT_EQ(dive.events[0].name, "gps-refix");
   EXPECT_EQ(dive.events[0].value, "north_m=0.00 east_m=300.00");
+  ASSERT_EQ(dive.route_refixes.size(), 1u);  // the same jump, kept for the route's correction
+  EXPECT_DOUBLE_EQ(dive.route_refixes[0].east_m, 300.0);
+  EXPECT_DOUBLE_EQ(dive.route_refixes[0].t_s, dive.events[0].t_s);
   EXPECT_DOUBLE_EQ(dive.route[3].speed_mps, 1.0);
   // 9 steps of 2 m at 5 m, the 2 m ascending step to 0.2 m (hypot 5.2), 0.1 m up, 2 m: the
   // 300 m re-fix is not swum.
