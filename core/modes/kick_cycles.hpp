@@ -30,8 +30,8 @@ struct KickCycleSettings {
   double hysteresis = 0.35;    // h as a fraction of the local RMS of the projected signal
   double rms_window_s = 4.0;   // window of that RMS and of the principal axis
   double edge_margin_s = 0.0;  // cycles may start this far outside a kick run
-  double min_period_s = 0.4;   // fin kicks and steps: 0.4–2.5 s
-  double max_period_s = 2.5;
+  double min_period_s = 0.4;   // fin kicks (0.3–1.5 Hz) and steps: 0.4–3.5 s
+  double max_period_s = 3.5;
 };
 
 // Cycles whose start lies in a kick run (widened by edge_margin_s). The last cycle of a run ends at

@@ -31,6 +31,7 @@ std::vector<MotionMode> first_labels(const ModeFeatures& f, const ModeSettings& 
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double activity = f.accel_activity_mps2[i];
     kicking = kicking ? activity > s.kick_off_mps2 : activity > s.kick_on_mps2;
+    kicking = kicking && f.gyro_activity_radps[i] > s.kick_gyro_on_radps;
     if (f.tilt_spread_deg[i] > s.unknown_tilt_deg) {
       labels[i] = MotionMode::unknown;
     } else if (kicking) {
@@ -101,6 +102,27 @@ void split_kick_runs_at_pauses(const ModeFeatures& f, const ModeSettings& s,
       std::nth_element(window.begin(), at, window.end());
       if (activity[i] < s.kick_pause_fraction * *at) labels[i] = MotionMode::rest;
     }
+  }
+}
+
+// A fin kick's body oscillation builds up and dies down over about half a second after the diver
+// starts or stops kicking (the legs' and fins' inertia; the simulator's envelope time constant is
+// 0.6 s), so both edges of a kick run found on the oscillation are late by about as much: the
+// runs are moved earlier by `kick_lead_s`.
+void lead_kick_runs(const ModeFeatures& f, const ModeSettings& s, std::vector<MotionMode>& labels) {
+  const auto lead = static_cast<std::size_t>(std::lround(s.kick_lead_s * f.rate_hz));
+  if (lead == 0) return;
+  for (const Run& run : runs_of(labels)) {
+    if (run.mode != MotionMode::kick) continue;
+    const std::size_t first = run.first >= lead ? run.first - lead : 0;
+    for (std::size_t i = first; i < run.first; ++i) {
+      if (labels[i] == MotionMode::rest) labels[i] = MotionMode::kick;
+    }
+    const std::size_t end = std::max(run.first, run.end >= lead ? run.end - lead : 0);
+    const bool last_frame = run.end == labels.size();
+    if (!last_frame)
+      std::fill(labels.begin() + static_cast<std::ptrdiff_t>(end),
+                labels.begin() + static_cast<std::ptrdiff_t>(run.end), MotionMode::rest);
   }
 }
 
@@ -248,6 +270,11 @@ std::vector<MotionMode> frames_to_rows(const ModeFeatures& f,
 ModeSettings mode_settings_for(Platform platform) {
   ModeSettings settings;
   settings.platform = platform;
+  if (platform == Platform::foot) {
+    // Strides take 0.7-2 s and a walker's turns fill the slow band: the seed's 0.5-4 Hz band.
+    settings.features.band_low_hz = 0.5;
+    settings.features.filter_span_s = 100.0 / 15.0;
+  }
   if (platform == Platform::vehicle) {
     settings.min_kick_s = 0.4;
     settings.min_glide_s = 1.0;
@@ -279,7 +306,10 @@ ModeDetection detect_motion_modes(const SensorLog& log, const ModeSettings& sett
     refine_kick_edges(f, settings, labels);
     if (settings.platform == Platform::diver) split_kick_runs_at_pauses(f, settings, labels);
     hold_over_transients(f, labels);
-    if (settings.platform == Platform::diver) diver_glides(f, settings, labels);
+    if (settings.platform == Platform::diver) {
+      lead_kick_runs(f, settings, labels);
+      diver_glides(f, settings, labels);
+    }
     enforce_minimum_durations(f, settings, labels);
     out.kicks = detect_kick_cycles(f, labels, settings.cycles);
   }

@@ -3,8 +3,9 @@
 // features of mode_features.hpp. Rules, each with a physical reason:
 //  - unknown: the gravity direction swings by more than `unknown_tilt_deg` within 10 s — the
 //    device is being re-oriented (the surface figure-eight, a turn on the spot), not propelled;
-//  - kick: band-limited (0.5–4 Hz) activity above `kick_on_mps2`, kept until it falls below
-//    `kick_off_mps2` (hysteresis): fin kicks, pushes of a board, steps; inside a diver's kick
+//  - kick: activity in the kick band (mode_features.hpp) above `kick_on_mps2`, kept until it
+//    falls below `kick_off_mps2` (hysteresis), with the body turning (gyroscope): fin kicks,
+//    pushes of a board, steps; a diver's kick runs lead their oscillation a little; inside a kick
 //    run, frames below `kick_pause_fraction` of the local kicking level are pauses (kicks in
 //    bursts with short glides between them);
 //  - glide: no propulsion but still moving: a rolling board vibrates (above 5 Hz); a diver
@@ -32,6 +33,10 @@ struct ModeSettings {
   double unknown_tilt_deg = 15.0;
   double kick_on_mps2 = 0.13;   // accel_activity to enter kick
   double kick_off_mps2 = 0.08;  // and to leave it
+  // A kick also turns the body (pitch, roll): the band-passed gyroscope's activity must exceed
+  // this. A swell's slow rocking adds harmonics to the accelerometer (g (1 - cos θ) at twice its
+  // frequency) inside the kick band, but its rotation rate stays below the band.
+  double kick_gyro_on_radps = 0.04;
   // Vehicle (a pushed board): a push is forward acceleration above `push_on_mps2` (0.5 s mean),
   // rolling vibrates above `vibration_on_mps2`, and turning on the spot (rotation faster than
   // `turn_on_radps`) is neither.
@@ -41,6 +46,7 @@ struct ModeSettings {
   double kick_edge_fraction = 0.75;   // kick runs end where activity crosses this x their level
   double kick_edge_window_s = 8.0;    // the level: median activity this far inside the run edge
   double kick_pause_fraction = 0.65;  // a pause inside a kick run: activity below this x level
+  double kick_lead_s = 0.4;           // diver: kick runs moved earlier by this (mode_detector.cpp)
   // Diver glide (see mode_detector.cpp): the mean forward deceleration `glide_probe_s` ± 1 s
   // into a quiet stretch after kicking decides coast (above `glide_decel_mps2`) or stop; a coast
   // then lasts until the deceleration stays below `glide_end_decel_mps2` for `glide_settle_s`,

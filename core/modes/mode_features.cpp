@@ -108,17 +108,33 @@ std::string too_slow_message(double rate_hz, const ModeFeatureSettings& settings
   char text[400];
   std::snprintf(text, sizeof text,
                 "the IMU samples at %.3g Hz, too slowly for motion modes and fin kicks: the "
-                "seed's %.3g-%.3g Hz band-pass needs a rate above %.3g Hz. Modes are 'unknown' "
-                "and no distance comes from kicks; depth, attitude and GPS fixes are still used",
-                rate_hz, settings.band_low_hz, settings.band_high_hz,
+                "%.3g-%.3g Hz kick band must reach at least %.3g Hz, which needs a rate above "
+                "%.3g Hz. Modes are 'unknown' and no distance comes from kicks; depth, attitude "
+                "and GPS fixes are still used",
+                rate_hz, settings.band_low_hz, settings.band_high_hz, settings.band_top_at_least_hz,
                 slowest_feature_rate_hz(settings));
   return text;
+}
+
+// Causal: the first `order` frames depend on the held start. Zero phase: the padding reaches a
+// frame only through the kernel's far taps, so only the frames within its support (all but
+// `transient_energy` of its energy) of either end are marked; the 20 s filter would mark 20 s.
+void mark_transients(const FirDesign& band, FilteredSignal& edges,
+                     const ModeFeatureSettings& settings, ModeFeatures& f) {
+  if (!settings.causal) {
+    const std::size_t settle =
+        std::min(f.size() / 2, zero_phase_support(band, 1.0 - settings.transient_energy));
+    edges.transient_start = edges.transient_end = settle;
+  }
+  f.transient.resize(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) f.transient[i] = edges.is_transient(i) ? 1 : 0;
 }
 
 }  // namespace
 
 double slowest_feature_rate_hz(const ModeFeatureSettings& settings) {
-  return std::max(settings.band_low_hz / (0.9 * 0.5), 2.0 * settings.smooth_hz);
+  const double top_hz = std::max(settings.band_top_at_least_hz, settings.band_low_hz);
+  return std::max(top_hz / (0.9 * 0.5), 2.0 * settings.smooth_hz);
 }
 
 ModeFeatures compute_mode_features(const SensorLog& log, const ModeFeatureSettings& settings) {
@@ -142,7 +158,8 @@ ModeFeatures compute_mode_features(const SensorLog& log, const ModeFeatureSettin
       design_fir1({FirBand::bandpass, order, settings.band_low_hz,
                    std::min(settings.band_high_hz, 0.9 * nyquist_hz), f.rate_hz});
   const FirDesign smooth =
-      design_fir1({FirBand::lowpass, order, settings.smooth_hz, 0.0, f.rate_hz});
+      design_fir1({FirBand::lowpass, even_order(settings.smooth_span_s, f.rate_hz),
+                   settings.smooth_hz, 0.0, f.rate_hz});
   FilteredSignal edges;
   f.band_accel_mps2 = filter_axes(band, f.accel_mps2, causal, &edges);
   f.band_gyro_radps = filter_axes(band, gyro, causal);
@@ -169,12 +186,11 @@ ModeFeatures compute_mode_features(const SensorLog& log, const ModeFeatureSettin
   std::vector<double> rate(f.size());
   for (std::size_t i = 0; i < f.size(); ++i) rate[i] = gyro[i].norm();
   f.turn_rate_radps = moving_mean(rate, static_cast<std::size_t>(0.5 * f.rate_hz));
-  f.transient.resize(f.size());
-  for (std::size_t i = 0; i < f.size(); ++i) f.transient[i] = edges.is_transient(i) ? 1 : 0;
+  mark_transients(band, edges, settings, f);
   f.band_spec = band.spec;
   f.smooth_spec = smooth.spec;
   f.causal = causal;
-  f.band_settle_s = band.settle_time_s();
+  f.band_settle_s = static_cast<double>(edges.transient_start) / f.rate_hz;
   f.band_delay_s = causal ? band.group_delay_s() : 0.0;
   return f;
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <opencv2/core.hpp>
 
 namespace divenav {
 namespace {
@@ -46,7 +47,54 @@ std::vector<double> odd_reflection(const std::vector<double>& x, std::size_t pad
   return padded;
 }
 
+// Forward then backward through b is a multiplication of the spectrum by |B(f)|^2. Done by one
+// DFT pair its cost does not grow with the filter's length (a long filter is what a low band
+// edge needs). Every output kept lies at least `order` samples inside `padded`, so the circular
+// convolution never wraps into it and the result is the time-domain one up to rounding.
+std::vector<double> zero_phase_by_dft(const std::vector<double>& b,
+                                      const std::vector<double>& padded) {
+  const int n = cv::getOptimalDFTSize(static_cast<int>(padded.size()));
+  cv::Mat x = cv::Mat::zeros(1, n, CV_64F);
+  std::copy(padded.begin(), padded.end(), x.ptr<double>());
+  cv::Mat kernel = cv::Mat::zeros(1, n, CV_64F);
+  std::copy(b.begin(), b.end(), kernel.ptr<double>());
+  cv::dft(x, x);
+  cv::dft(kernel, kernel);
+  cv::mulSpectrums(x, kernel, x, 0, false);
+  cv::mulSpectrums(x, kernel, x, 0, true);
+  cv::dft(x, x, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+  const double* values = x.ptr<double>();
+  return {values, values + padded.size()};
+}
+
+// Forward through b, then backward, in the time domain (short filters or series).
+std::vector<double> zero_phase_by_convolution(const std::vector<double>& b,
+                                              std::vector<double> work) {
+  work = convolve_held(b, work);
+  std::reverse(work.begin(), work.end());
+  work = convolve_held(b, work);
+  std::reverse(work.begin(), work.end());
+  return work;
+}
+
 }  // namespace
+
+std::size_t zero_phase_support(const FirDesign& design, double energy_fraction) {
+  const std::vector<double>& b = design.coefficients;
+  std::vector<double> lag_energy(b.size());  // c[lag]^2, c the autocorrelation of b
+  double total = 0.0;
+  for (std::size_t lag = 0; lag < b.size(); ++lag) {
+    double c = 0.0;
+    for (std::size_t k = 0; k + lag < b.size(); ++k) c += b[k] * b[k + lag];
+    lag_energy[lag] = c * c;
+    total += lag == 0 ? c * c : 2.0 * c * c;
+  }
+  double inside = lag_energy.empty() ? 0.0 : lag_energy[0];
+  std::size_t half = 0;
+  while (half + 1 < b.size() && inside < energy_fraction * total)
+    inside += 2.0 * lag_energy[++half];
+  return half;
+}
 
 FilteredSignal filter_causal(const FirDesign& design, const std::vector<double>& x) {
   FilteredSignal out;
@@ -61,11 +109,12 @@ FilteredSignal filter_zero_phase(const FirDesign& design, const std::vector<doub
   if (x.empty()) return out;
   const auto order = static_cast<std::size_t>(design.order());
   const std::size_t pad = std::min(3 * order, x.size() - 1);
-  std::vector<double> work = odd_reflection(x, pad);
-  work = convolve_held(design.coefficients, work);
-  std::reverse(work.begin(), work.end());
-  work = convolve_held(design.coefficients, work);
-  std::reverse(work.begin(), work.end());
+  // The DFT pays from a few dozen taps on; it needs the full padding (see zero_phase_by_dft).
+  constexpr std::size_t kDftFromOrder = 48;
+  const std::vector<double> work =
+      order >= kDftFromOrder && pad >= order
+          ? zero_phase_by_dft(design.coefficients, odd_reflection(x, pad))
+          : zero_phase_by_convolution(design.coefficients, odd_reflection(x, pad));
   out.values.assign(work.begin() + static_cast<std::ptrdiff_t>(pad),
                     work.begin() + static_cast<std::ptrdiff_t>(pad + x.size()));
   out.transient_start = std::min(x.size(), order);

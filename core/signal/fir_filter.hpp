@@ -37,4 +37,9 @@ struct FilteredSignal {
 [[nodiscard]] FilteredSignal filter_zero_phase(const FirDesign& design,
                                                const std::vector<double>& x);
 
+// Half-width in samples of the zero-phase kernel (b convolved with its reverse, lags -order..order)
+// that holds `energy_fraction` of its energy: beyond it, what the padding contributes to a value is
+// negligible even though the kernel formally reaches `order` samples.
+[[nodiscard]] std::size_t zero_phase_support(const FirDesign& design, double energy_fraction);
+
 }  // namespace divenav

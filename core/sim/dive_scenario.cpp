@@ -164,6 +164,7 @@ Scenario make_dive_scenario(const ScenarioSettings& settings) {
   DiverBody body;
   body.stride_m = plan.uniform(0.7, 1.0);
   scenario.stride_m = body.stride_m;
+  for (DiveSegment& segment : plan.segments) segment.cadence_hz *= settings.field.cadence_factor;
   vary_legs(plan.segments, settings.field, settings.seed);
   swim_in_bursts(plan.segments, settings.field, settings.seed);
   DiverMotion diver(scenario.path, body, scenario.current_enu_mps, settings.seed ^ 0x5eedULL,

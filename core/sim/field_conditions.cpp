@@ -62,6 +62,11 @@ void draw_drag_motion(FieldConditions& c) {
   c.cadence_wander = 0.08;
 }
 
+// A slow diver: the standard dive's cadences (0.5–1.2 Hz on the legs) times 0.6–0.7.
+void draw_slow_kick(Draw& d, FieldConditions& c) {
+  c.cadence_factor = d.uniform(0.6, 0.7);
+}
+
 // Frog-kick bursts and a rocking surface (docs/simulator.md).
 void draw_kick_glide(Draw& d, FieldConditions& c) {
   c.burst_technique = true;
@@ -86,8 +91,8 @@ bool FieldConditions::removes(double t_s) const {
 }
 
 std::vector<std::string> model_family_names() {
-  return {"standard", "askew", "varying",    "gaps",      "anomaly",
-          "field",    "drag",  "drag-field", "kick-glide"};
+  return {"standard", "askew", "varying",    "gaps",       "anomaly",
+          "field",    "drag",  "drag-field", "kick-glide", "slow-kick"};
 }
 
 std::string model_family_list() {
@@ -109,8 +114,10 @@ ModelFamily draw_model_family(const std::string& name, std::uint64_t seed, doubl
   if (field || name == "gaps") draw_gaps(d, c, duration);
   if (field || name == "anomaly") draw_anomaly(d, c, duration);
   if (name == "kick-glide") draw_kick_glide(d, c);
+  if (name == "slow-kick") draw_slow_kick(d, c);
   const bool known = name == "standard" || name == "drag" || name == "askew" || name == "varying" ||
-                     name == "gaps" || name == "anomaly" || name == "kick-glide" || field;
+                     name == "gaps" || name == "anomaly" || name == "kick-glide" ||
+                     name == "slow-kick" || field;
   if (!known)
     throw std::invalid_argument("unknown model family '" + name +
                                 "' (known: " + model_family_list() + ")");

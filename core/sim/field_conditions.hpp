@@ -49,13 +49,16 @@ struct FieldConditions {
   double swell_tilt_deg = 0.0;  // amplitude of the swell's pitch and roll at the surface
   double swell_hz = 0.0;
   double extra_surface_rest_s = 0.0;  // added to the rests after the calibration and at the end
+  // slow-kick family: every kick segment's cadence times this (a slow, relaxed diver).
+  double cadence_factor = 1.0;
 
   [[nodiscard]] bool removes(double t_s) const;  // inside a dropout
 };
 
 // "standard", "askew", "varying", "gaps", "anomaly", "field" (all field conditions at once),
 // "drag" (the other motion model), "drag-field" (the other motion model in field conditions),
-// "kick-glide" (another swimming technique, swell at the surface).
+// "kick-glide" (another swimming technique, swell at the surface), "slow-kick" (cadences of
+// 0.3–0.8 Hz).
 [[nodiscard]] std::vector<std::string> model_family_names();
 [[nodiscard]] std::string model_family_list();  // the names above, comma separated
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 
@@ -168,6 +169,39 @@ TEST(FirFilter, ZeroPhaseEdgesFollowATrend) {
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = 3.0 + 0.01 * static_cast<double>(i);
   const FilteredSignal y = filter_zero_phase(b, x);
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(y.values[i], x[i], 1e-9) << i;
+}
+
+// A long filter is applied through the DFT: the result is the zero-phase kernel (b convolved with
+// its reverse) summed directly over the series, away from the padded edges.
+TEST(FirFilter, LongZeroPhaseFilterMatchesTheDirectSum) {
+  const FirDesign b = design_fir1({FirBand::bandpass, 400, 0.22, 4.0, 20.0});
+  std::vector<double> x(3000);
+  std::uint64_t state = 12345;
+  for (double& v : x) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    v = 9.81 + static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+  }
+  const FilteredSignal y = filter_zero_phase(b, x);
+  const std::vector<double>& c = b.coefficients;
+  const auto n = static_cast<long>(c.size());
+  for (long i = 400; i < 2600; i += 37) {
+    double direct = 0.0;
+    for (long j = 0; j < n; ++j) {
+      for (long k = 0; k < n; ++k) direct += c[j] * c[k] * x[i + k - j];
+    }
+    EXPECT_NEAR(y.values[i], direct, 1e-9) << i;
+  }
+}
+
+// The zero-phase kernel of the 36 s kick band has nearly all its energy within a few seconds: the
+// frames beyond that from an edge do not depend on the padding.
+TEST(FirFilter, ZeroPhaseSupportHoldsTheKernelsEnergy) {
+  const FirDesign seed = design_fir1({FirBand::bandpass, 100, 0.5, 4.0, 15.0});
+  const FirDesign kick_band = design_fir1({FirBand::bandpass, 720, 0.27, 4.0, 20.0});
+  EXPECT_LE(zero_phase_support(seed, 1.0), 100u);         // at most the order
+  EXPECT_LT(zero_phase_support(seed, 0.999), 40u);        // under 2.7 s at 15 Hz
+  EXPECT_LT(zero_phase_support(kick_band, 0.999), 140u);  // under 7 s at 20 Hz
+  EXPECT_GT(zero_phase_support(kick_band, 0.999), 40u);
 }
 
 TEST(FirFilter, ShortSeriesAreAllTransient) {

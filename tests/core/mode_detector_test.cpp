@@ -69,6 +69,30 @@ TEST(ModeDetector, RestKickRestWithCycles) {
   }
 }
 
+// Divers kick at 0.3-1.5 Hz. The seed's band edge (0.5 Hz, 6.7 s filters) passed a 0.35 Hz kick
+// at 1 % of its power: such a diver was at rest.
+TEST(ModeDetector, SlowAndFastKicksAreCountedWithTheirCadence) {
+  for (const double cadence_hz : {0.3, 0.35, 1.5}) {
+    const double kick_s = 60.0;
+    const SensorLog log = kicking_log(cadence_hz, kick_s);
+    const ModeDetection d = detect_motion_modes(log);
+    for (double t = 0.0; t < 18.5; t += 0.5) {
+      EXPECT_EQ(mode_at(log, d, t), MotionMode::rest) << cadence_hz << " Hz, " << t;
+    }
+    // One cycle's length inside each edge of the kicking.
+    for (double t = 20.0 + 1.0 / cadence_hz; t < 80.0 - 1.0 / cadence_hz; t += 0.5) {
+      EXPECT_EQ(mode_at(log, d, t), MotionMode::kick) << cadence_hz << " Hz, " << t;
+    }
+    const double cycles = cadence_hz * kick_s;  // 18, 21, 90
+    EXPECT_LE(static_cast<double>(d.kicks.size()), cycles + 0.5) << cadence_hz;
+    EXPECT_GE(static_cast<double>(d.kicks.size()), cycles - 2.5) << cadence_hz;
+    // The cycles cut by the edges aside.
+    for (std::size_t k = 1; k + 2 < d.kicks.size(); ++k) {
+      EXPECT_NEAR(d.kicks[k].cadence_hz, cadence_hz, 0.03 * cadence_hz) << cadence_hz << " " << k;
+    }
+  }
+}
+
 TEST(ModeDetector, RowsWithoutImuHoldTheNeighboursMode) {
   SensorLog log = kicking_log(1.0, 30.0);
   const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
@@ -111,7 +135,9 @@ TEST(ModeDetector, SimulatedDive) {
   EXPECT_GT(score.accuracy(), 0.95);
   EXPECT_LT(score.kick_count_error(), 0.03);
   EXPECT_GT(score.recall(MotionMode::unknown), 0.9);  // the surface figure-eight
-  EXPECT_GT(score.recall(MotionMode::rest), 0.9);
+  // The 36 s kick band rings for ~2 s around the figure-eight's strong motion: those 2 s of the
+  // 20 s on the boat read as unknown (0.018 of the rest rows).
+  EXPECT_GT(score.recall(MotionMode::rest), 0.88);
 }
 
 // Another technique, held out of the detector's first design: kicks in bursts of 3-6 with 2-5 s
@@ -124,6 +150,18 @@ TEST(ModeDetector, KickAndGlideBursts) {
   EXPECT_GT(score.accuracy(), 0.86);
   EXPECT_GT(score.recall(MotionMode::glide), 0.65);
   EXPECT_LT(score.kick_count_error(), 0.08);
+}
+
+// A slow diver (the slow-kick family: the standard dive's cadences times 0.6-0.7, 0.3-0.84 Hz;
+// descent 0.36-0.42 Hz, ascent 0.30-0.35 Hz), held out of the band's design: kicks counted and
+// modes found as on the standard family.
+TEST(ModeDetector, SlowKickFamilyDive) {
+  SimulationSettings settings = test::simulation_settings("dive", "phone", 900.0, 100.0, 211);
+  apply_model_family(settings.scenario, "slow-kick");
+  const ModeScore score = score_simulated_modes(settings);
+  EXPECT_GT(score.accuracy(), 0.95) << format_mode_score(score);
+  EXPECT_GT(score.recall(MotionMode::kick), 0.97) << format_mode_score(score);
+  EXPECT_LT(score.kick_count_error(), 0.03) << format_mode_score(score);
 }
 
 TEST(ModeDetector, SimulatedBoardRides) {
