@@ -51,7 +51,7 @@ struct ModeSettings {
   // into a quiet stretch after kicking decides coast (above `glide_decel_mps2`) or stop; a coast
   // then lasts until the deceleration stays below `glide_end_decel_mps2` for `glide_settle_s`,
   // at most `max_glide_s`.
-  double glide_probe_s = 4.0;
+  double glide_probe_s = 4.4;  // 4 s after the kicking's end as found, which now leads by 0.4 s
   double glide_decel_mps2 = 0.022;
   double glide_end_decel_mps2 = 0.01;
   double glide_settle_s = 2.0;
