@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "formats/json_text.hpp"
 #include "io/file_text.hpp"
 #include "io/input_error.hpp"
 
@@ -93,13 +94,8 @@ DiveSummary from_json(const json& j, const std::string& source) {
 }  // namespace
 
 DiveSummary parse_summary_json(std::string_view text, const std::string& source_name) {
-  json parsed;
-  try {
-    parsed = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& error) {
-    const auto [line, column] = line_column(text, error.byte > 0 ? error.byte - 1 : 0);
-    throw InputError(source_name, line, column, "not valid JSON");
-  }
+  // parse_json_text also turns a number beyond a double (1e1013) into an InputError.
+  const json parsed = parse_json_text(text, source_name);
   try {
     return from_json(parsed, source_name);
   } catch (const json::exception& error) {

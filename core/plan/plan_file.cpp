@@ -8,8 +8,6 @@
 namespace divenav {
 namespace {
 
-constexpr double kHuge = 1e9;
-
 void read_water(const JsonDocument& doc, DecoSettings& deco) {
   const std::string water = doc.text("/water", "salt", {"salt", "fresh"});
   deco.water.density_kg_l = doc.number("/salinity_kg_l", water == "salt" ? 1.03 : 1.00, 0.9, 1.1);

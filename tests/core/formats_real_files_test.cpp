@@ -91,7 +91,9 @@ TEST(FormatsRealFiles, GarminFitDepthTemperatureAndSessionPositions) {
   const DiveFix* entry = first_fix(dive, FixKind::entry);
   const DiveFix* exit = first_fix(dive, FixKind::exit);
   ASSERT_TRUE(entry || exit) << "the session holds neither entry nor exit position";
-  if (entry && exit) EXPECT_LT(std::abs(entry->lat_deg - exit->lat_deg), 0.05);
+  if (entry && exit) {
+    EXPECT_LT(std::abs(entry->lat_deg - exit->lat_deg), 0.05);
+  }
 }
 
 TEST(FormatsRealFiles, SubsurfaceV3SiteAndProfileOfTheSuuntoDive) {

@@ -74,5 +74,17 @@ TEST(SummaryReader, MalformedJsonNamesLineAndColumn) {
   EXPECT_THROW((void)parse_summary_json("[1, 2]", "x.json"), InputError);
 }
 
+// nlohmann throws out_of_range, not parse_error, for a number beyond a double: it must still be
+// the file's error at its line and column, not an exception that escapes the reader.
+TEST(SummaryReader, NumberBeyondADoubleIsAnInputErrorAtItsPlace) {
+  try {
+    (void)parse_summary_json("{\n  \"duration_s\": 1e1013\n}", "huge.json");
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), "huge.json");
+    EXPECT_EQ(error.line(), 2u);
+  }
+}
+
 }  // namespace
 }  // namespace divenav

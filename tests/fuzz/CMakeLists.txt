@@ -26,6 +26,17 @@ foreach(target native_log xio_log suunto_json fit subsurface_xml uddf seacraft_c
   target_link_libraries(fuzz_${target} PRIVATE divenav_readers_fuzz)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The window's session text: Qt-free (ui/models/session_text), with the track and summary readers
+# and writers it embeds.
+add_executable(fuzz_session_text ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_session_text.cpp
+                                 ${PROJECT_SOURCE_DIR}/ui/models/session_text.cpp
+                                 ${_core}/track/track_io.cpp
+                                 ${_core}/pipeline/summary_reader.cpp
+                                 ${_core}/pipeline/dive_summary.cpp
+                                 ${_core}/modes/motion_mode.cpp ${_core}/math/rotation.cpp)
+target_include_directories(fuzz_session_text PRIVATE ${PROJECT_SOURCE_DIR}/ui)
+target_link_libraries(fuzz_session_text PRIVATE divenav_readers_fuzz)
+target_link_options(fuzz_session_text PRIVATE -fsanitize=fuzzer)
 # The FIT seed, written by the tests' own FIT writer (fit_seed.cpp says how).
 add_executable(fuzz_fit_seed ${CMAKE_CURRENT_SOURCE_DIR}/fit_seed.cpp
                              ${PROJECT_SOURCE_DIR}/tests/support/fit_writer.cpp)
