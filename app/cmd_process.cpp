@@ -228,6 +228,8 @@ void print_foot_figures(const FootTrack& track) {
   std::printf("swing noise (%s): %.3f horizontal, %.3f vertical m/s^2/rtHz over %zu swings\n",
               track.swing_noise_measured ? "measured" : (q.isZero() ? "off" : "given"), q.x(),
               q.z(), track.swings);
+  std::printf("level floor: %zu stances held to their floor's height, %zu level(s)\n",
+              track.floor_updates, track.floor_levels);
   std::printf("horizontal path length: %.2f m\n", path);
   std::printf(
       "final displacement: %.1f mm 3-D (%.3f %% of path), %.1f mm horizontal, %.1f mm vertical\n",

@@ -139,6 +139,43 @@ struct SwingStatistics {
   }
 };
 
+// The level-floor model (FootSettings::level_floor): at the middle of each stance (the foot flat
+// on the floor) the height is held to the floor's, unless it changed like a stair's rise.
+class FloorModel {
+ public:
+  explicit FloorModel(const FootSettings& settings) : settings_(settings) {}
+
+  void at_mid_stance(ZuptKalmanFilter& filter) {
+    const double height_m = filter.position_m().z();
+    if (std::isnan(floor_height_m_)) {
+      floor_height_m_ = height_m;  // the first stance defines the floor
+    } else if (std::abs(height_m - floor_height_m_) < settings_.stair_rise_threshold_m) {
+      // Each stance on the floor's own height, its unevenness independent from one stance to
+      // the next (not a walk that would let the height drift a centimetre a step again).
+      filter.update_height(floor_height_m_, settings_.floor_step_sigma_m);
+      ++updates_;
+    } else {
+      floor_height_m_ = height_m;  // stairs or a kerb: a new level from here
+      ++levels_;
+    }
+  }
+  [[nodiscard]] std::size_t updates() const { return updates_; }
+  [[nodiscard]] std::size_t levels() const { return levels_; }
+
+ private:
+  const FootSettings& settings_;
+  double floor_height_m_ = std::numeric_limits<double>::quiet_NaN();
+  std::size_t updates_ = 0;
+  std::size_t levels_ = 1;
+};
+
+// The middle row of the stance that starts at `row`.
+std::size_t mid_stance_row(const StanceDetection& stance, std::size_t row) {
+  std::size_t end = row;
+  while (end < stance.stance.size() && stance.stance[end]) ++end;
+  return row + (end - row) / 2;
+}
+
 // One forward pass of the filter over the log; fills `track` when given.
 SwingStatistics run_pass(const SensorLog& log, const StanceDetection& stance, const Alignment& a,
                          const FootSettings& settings, double gravity,
@@ -148,6 +185,8 @@ SwingStatistics run_pass(const SensorLog& log, const StanceDetection& stance, co
   Eigen::Vector3d f = log.accel_mps2[a.first_row], w = log.gyro_radps[a.first_row];
   double toe_off_s = log.t_s[a.first_row];
   bool was_stance = true;
+  FloorModel floor(settings);
+  std::size_t floor_row = mid_stance_row(stance, a.first_row);
   for (std::size_t i = a.first_row; i < log.size(); ++i) {
     const double dt = i > a.first_row ? log.t_s[i] - log.t_s[i - 1] : 0.0;
     if (!is_missing(log.accel_mps2[i])) f = log.accel_mps2[i];
@@ -170,6 +209,11 @@ SwingStatistics run_pass(const SensorLog& log, const StanceDetection& stance, co
         if (!was_stance) filter.set_motion_noise(Eigen::Vector3d::Zero());  // heel strike
       }
       if (stance.rest[i]) filter.update_zero_rate(w, a.zero_rate_sigma_radps);
+      if (in_stance && !was_stance) floor_row = mid_stance_row(stance, i);
+      if (settings.level_floor && in_stance && i >= floor_row) {
+        floor.at_mid_stance(filter);  // once a stance (>=: the middle row may repeat a time)
+        floor_row = stance.stance.size();
+      }
       was_stance = in_stance;
     }
     if (!track) continue;
@@ -179,6 +223,8 @@ SwingStatistics run_pass(const SensorLog& log, const StanceDetection& stance, co
     track->covariance_en_m2[i] = filter.horizontal_covariance_m2();
   }
   if (track) {
+    track->floor_updates = floor.updates();
+    track->floor_levels = floor.levels();
     track->final_gyro_bias_radps = filter.gyro_bias_radps();
     track->final_accel_bias_mps2 = filter.accel_bias_mps2();
   }

@@ -40,6 +40,16 @@ struct FootSettings {
   double swing_noise_density_mps2_per_sqrt_hz = 0.1;
   bool measure_swing_noise = true;
   std::size_t min_swings_for_measurement = 4;
+  // Level floor: heading is not the only thing a ZUPT cannot see — an acceleration error that
+  // averages out over a swing leaves no velocity error at heel strike but moves the foot, and
+  // the height drifts by about a centimetre a step on real walks. On a floor every stance is at
+  // the floor's height, so the middle of each stance is a height measurement (1σ
+  // `floor_step_sigma_m`: floor unevenness and sole compression, independent stance to stance).
+  // A change beyond `stair_rise_threshold_m` (about half a stair's 15–20 cm rise) is a new level
+  // and starts a new floor instead (stairs, a kerb).
+  bool level_floor = true;
+  double floor_step_sigma_m = 0.01;
+  double stair_rise_threshold_m = 0.08;
 };
 
 // The white noise measured on the first rest (or the defaults used, when none was long enough).
@@ -67,6 +77,8 @@ struct FootTrack {
   Eigen::Vector3d swing_noise_density_mps2_per_sqrt_hz = Eigen::Vector3d::Zero();
   std::size_t swings = 0;
   bool swing_noise_measured = false;
+  std::size_t floor_updates = 0;  // stances whose height was held to the floor's
+  std::size_t floor_levels = 1;   // floors met (a change of level starts a new one)
 
   [[nodiscard]] std::size_t size() const { return t_s.size(); }
   // Sum of horizontal distances between successive rows (m).

@@ -87,20 +87,28 @@ void ZuptKalmanFilter::predict(double dt_s, const Eigen::Vector3d& specific_forc
 void ZuptKalmanFilter::update_zero_velocity(double sigma_mps) {
   Eigen::Matrix<double, 3, kStates> h = Eigen::Matrix<double, 3, kStates>::Zero();
   h.block<3, 3>(0, kVel).setIdentity();
-  correct(h, -velocity_mps_, sigma_mps);
+  correct<3>(h, -velocity_mps_, sigma_mps);
 }
 
 void ZuptKalmanFilter::update_zero_rate(const Eigen::Vector3d& gyro_radps, double sigma_radps) {
   Eigen::Matrix<double, 3, kStates> h = Eigen::Matrix<double, 3, kStates>::Zero();
   h.block<3, 3>(0, kGyroBias).setIdentity();
-  correct(h, gyro_radps - gyro_bias_radps_, sigma_radps);
+  correct<3>(h, gyro_radps - gyro_bias_radps_, sigma_radps);
 }
 
-void ZuptKalmanFilter::correct(const Eigen::Matrix<double, 3, kStates>& h,
-                               const Eigen::Vector3d& residual, double sigma) {
-  const Eigen::Matrix3d r = Eigen::Matrix3d::Identity() * (sigma * sigma);
-  const Eigen::Matrix3d s = h * covariance_ * h.transpose() + r;
-  const Eigen::Matrix<double, kStates, 3> k = covariance_ * h.transpose() * s.inverse();
+void ZuptKalmanFilter::update_height(double height_m, double sigma_m) {
+  Eigen::Matrix<double, 1, kStates> h = Eigen::Matrix<double, 1, kStates>::Zero();
+  h(0, kPos + 2) = 1.0;
+  correct<1>(h, Eigen::Matrix<double, 1, 1>(height_m - position_m_.z()), sigma_m);
+}
+
+template <int Rows>
+void ZuptKalmanFilter::correct(const Eigen::Matrix<double, Rows, kStates>& h,
+                               const Eigen::Matrix<double, Rows, 1>& residual, double sigma) {
+  using Square = Eigen::Matrix<double, Rows, Rows>;
+  const Square r = Square::Identity() * (sigma * sigma);
+  const Square s = h * covariance_ * h.transpose() + r;
+  const Eigen::Matrix<double, kStates, Rows> k = covariance_ * h.transpose() * s.inverse();
   const Covariance i_kh = Covariance::Identity() - k * h;
   // Joseph form keeps the covariance symmetric positive definite over ~10⁵ updates.
   covariance_ = i_kh * covariance_ * i_kh.transpose() + k * r * k.transpose();

@@ -56,6 +56,9 @@ class ZuptKalmanFilter {
   void update_zero_velocity(double sigma_mps);
   // The device is not turning: the gyro reads its bias, with 1σ `sigma_radps` per axis.
   void update_zero_rate(const Eigen::Vector3d& gyro_radps, double sigma_radps);
+  // The sensor's height is `height_m` with 1σ `sigma_m` (a level floor: the foot is back at
+  // the height of its previous stance, foot_zupt.hpp).
+  void update_height(double height_m, double sigma_m);
   // Residual 0 − v̂, as the next ZUPT will see it.
   [[nodiscard]] Eigen::Vector3d zero_velocity_residual_mps() const { return -velocity_mps_; }
 
@@ -75,8 +78,9 @@ class ZuptKalmanFilter {
 
  private:
   // Kalman update of the error state, Joseph form, then injection into the nominal state.
-  void correct(const Eigen::Matrix<double, 3, kStates>& h, const Eigen::Vector3d& residual,
-               double sigma);
+  template <int Rows>
+  void correct(const Eigen::Matrix<double, Rows, kStates>& h,
+               const Eigen::Matrix<double, Rows, 1>& residual, double sigma);
   void inject(const Eigen::Matrix<double, kStates, 1>& error);
 
   ZuptFilterNoise noise_;

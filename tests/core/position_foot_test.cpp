@@ -22,6 +22,17 @@ test::GaitSettings mounted_gait() {
   return g;
 }
 
+// The same with a MEMS sensor's white noise and turn-on biases.
+test::GaitSettings noisy_mounted_gait(std::uint64_t seed) {
+  test::GaitSettings g = mounted_gait();
+  g.seed = seed;
+  g.accel_noise_density_mps2_per_sqrt_hz = 2e-3;
+  g.gyro_noise_density_radps_per_sqrt_hz = 3e-4;
+  g.accel_bias_mps2 = Eigen::Vector3d(0.03, -0.02, 0.04);
+  g.gyro_bias_radps = Eigen::Vector3d(0.002, -0.001, 0.0015);
+  return g;
+}
+
 // The synthetic sensor gives instantaneous readings; the frame starts at the true heading.
 FootSettings settings_for(const test::SyntheticGait& gait) {
   FootSettings s;
@@ -84,12 +95,7 @@ TEST(PositionFoot, NoisyBiasedSensorsStayWithinTheirCovariance) {
   double worst_mm = 0.0;
   const int seeds = 8;
   for (int seed = 1; seed <= seeds; ++seed) {
-    test::GaitSettings g = mounted_gait();
-    g.seed = seed;
-    g.accel_noise_density_mps2_per_sqrt_hz = 2e-3;
-    g.gyro_noise_density_radps_per_sqrt_hz = 3e-4;
-    g.accel_bias_mps2 = Eigen::Vector3d(0.03, -0.02, 0.04);
-    g.gyro_bias_radps = Eigen::Vector3d(0.002, -0.001, 0.0015);
+    test::GaitSettings g = noisy_mounted_gait(seed);
     g.swing_acceleration_error_mps2 = Eigen::Vector3d(0.04 * (seed % 3 - 1), 0.03, 0.05);
     const auto gait = test::make_synthetic_gait(g);
     const FootTrack track = reconstruct_foot_track(gait.log, settings_for(gait));
@@ -105,6 +111,47 @@ TEST(PositionFoot, NoisyBiasedSensorsStayWithinTheirCovariance) {
   EXPECT_LT(worst_mm, 100.0);
   EXPECT_GT(sum_m2 / seeds, 0.2);
   EXPECT_LT(sum_m2 / seeds, 6.0);
+}
+
+// The level-floor model (FootSettings::level_floor): on a floor it removes most of the height
+// drift a ZUPT leaves; on stairs it must not flatten the climb.
+TEST(PositionFoot, LevelFloorHoldsTheHeightOnAFloor) {
+  double drift_off_m = 0.0, drift_on_m = 0.0;
+  const int seeds = 6;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    test::GaitSettings g = noisy_mounted_gait(seed);
+    // 0.05–0.15 m/s²: 3–10 mm of height a swing that the ZUPT does not see.
+    g.swing_acceleration_wave_mps2 = Eigen::Vector3d(0.0, 0.0, 0.05 * (seed % 3 + 1));
+    const auto gait = test::make_synthetic_gait(g);
+    FootSettings s = settings_for(gait);
+    const auto final_height_error = [&](bool level_floor) {
+      s.level_floor = level_floor;
+      const FootTrack track = reconstruct_foot_track(gait.log, s);
+      if (level_floor) EXPECT_EQ(track.floor_levels, 1u) << "seed " << seed;
+      return std::abs((track.position_m.back() - track.position_m[track.first_row]).z() -
+                      (gait.position_m.back() - gait.position_m[track.first_row]).z());
+    };
+    const double off = final_height_error(false), on = final_height_error(true);
+    drift_off_m += off / seeds;
+    drift_on_m += on / seeds;
+  }
+  RecordProperty("mean_height_error_mm_without", std::to_string(1e3 * drift_off_m));
+  RecordProperty("mean_height_error_mm_with", std::to_string(1e3 * drift_on_m));
+  EXPECT_GT(drift_off_m, 0.03);  // the case is one the model is for
+  EXPECT_LT(drift_on_m, 0.3 * drift_off_m);
+  EXPECT_LT(drift_on_m, 0.02);
+}
+
+TEST(PositionFoot, LevelFloorKeepsAClimbOfStairs) {
+  test::GaitSettings g = mounted_gait();
+  g.strides = 10;
+  g.turn_per_stride_deg = 0.0;
+  g.rise_per_stride_m = 0.34;  // two 17 cm stairs a stride
+  const auto gait = test::make_synthetic_gait(g);
+  const FootTrack track = reconstruct_foot_track(gait.log, settings_for(gait));
+  EXPECT_EQ(track.floor_levels, 11u);  // the start, then a new level at each stance after it
+  EXPECT_EQ(track.floor_updates, 0u);
+  EXPECT_NEAR(track.position_m.back().z() - track.position_m[track.first_row].z(), 3.4, 0.02);
 }
 
 TEST(PositionFoot, CovarianceGrowsBetweenZuptsAndHeadingMakesItGrow) {
@@ -169,8 +216,9 @@ TEST(PositionFoot, BadLogsAreNamedErrors) {
 }
 
 // The real walks: loops that end where they start. Figures with margin over the measured ones
-// (docs/benchmarks-position.md): 273 mm / 26.7 m and 238 mm / 64.8 m in 3-D, 128 and 130 mm
-// horizontally, against the reference method's 82 mm and 421 mm (3-D).
+// (docs/benchmarks-position.md): 127 mm / 26.8 m and 161 mm / 65.0 m in 3-D with the level-floor
+// model (275 and 239 mm without), 126 mm horizontally on both, against the reference method's
+// 82 mm and 421 mm (3-D).
 struct WalkExpectation {
   const char* file;
   std::size_t min_phases, max_phases;
@@ -195,12 +243,12 @@ void check_walk(const std::filesystem::path& path, const WalkExpectation& w) {
 
 TEST(PositionFoot, RealShortWalkClosesItsLoop) {
   DIVENAV_REQUIRE_SHARED(path, "xio/gait_short_walk.csv.gz");
-  check_walk(path, {"short", 15, 19, 24.0, 29.0, 0.33, 0.17});
+  check_walk(path, {"short", 15, 19, 24.0, 29.0, 0.17, 0.15});
 }
 
 TEST(PositionFoot, RealLongWalkClosesItsLoop) {
   DIVENAV_REQUIRE_SHARED(path, "xio/gait_long_walk.csv.gz");
-  check_walk(path, {"long", 34, 42, 58.0, 70.0, 0.30, 0.17});
+  check_walk(path, {"long", 34, 42, 58.0, 70.0, 0.20, 0.15});
 }
 
 }  // namespace

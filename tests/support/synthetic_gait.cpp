@@ -19,6 +19,7 @@ struct FootState {
   double pitch_rad;
   double heading_rate_radps;
   double pitch_rate_radps;
+  double swing_phase = 0.0;  // τ in [0, 1) through a swing; 0 at rest
 };
 
 // Smooth step s(τ) = τ − sin(2πτ)/2π: s' and s'' vanish at both ends.
@@ -50,9 +51,12 @@ FootState swing_state(const GaitSettings& g, const Eigen::Vector3d& start, doubl
                           (12.0 * sn * sn * cs * cs - 4.0 * sn * sn * sn * sn) /
                           (g.swing_s * g.swing_s);
   FootState s;
-  s.position_m = start + g.stride_m * step(tau) * direction + Eigen::Vector3d(0, 0, lift);
+  s.swing_phase = tau;
+  const double rise = g.rise_per_stride_m * step(tau);
+  const double rise_acc = g.rise_per_stride_m * step_acceleration(tau) / (g.swing_s * g.swing_s);
+  s.position_m = start + g.stride_m * step(tau) * direction + Eigen::Vector3d(0, 0, lift + rise);
   s.acceleration_mps2 = g.stride_m * step_acceleration(tau) / (g.swing_s * g.swing_s) * direction +
-                        Eigen::Vector3d(0, 0, lift_acc);
+                        Eigen::Vector3d(0, 0, lift_acc + rise_acc);
   (void)yaw_acc;
   const double amplitude = deg_to_rad(g.pitch_amplitude_deg);
   s.heading_rad = yaw;
@@ -82,7 +86,9 @@ void add_sample(const GaitSettings& g, const FootState& s, double t, bool swingi
   const double accel_sigma = g.accel_noise_density_mps2_per_sqrt_hz * std::sqrt(g.rate_hz);
   const double gyro_sigma = g.gyro_noise_density_radps_per_sqrt_hz * std::sqrt(g.rate_hz);
   const Eigen::Vector3d error =
-      swinging ? g.swing_acceleration_error_mps2 : Eigen::Vector3d::Zero();
+      swinging ? Eigen::Vector3d(g.swing_acceleration_error_mps2 +
+                                 std::sin(kTwoPi * s.swing_phase) * g.swing_acceleration_wave_mps2)
+               : Eigen::Vector3d::Zero();
   Eigen::Vector3d force =
       sensor.conjugate() * (s.acceleration_mps2 + error + Eigen::Vector3d(0, 0, g.gravity_mps2));
   Eigen::Vector3d rate = g.mounting.conjugate() * body_rate;

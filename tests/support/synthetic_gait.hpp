@@ -22,6 +22,7 @@ struct GaitSettings {
   double lift_m = 0.12;
   double pitch_amplitude_deg = 35.0;  // toe-down/heel-down swing of the foot
   double turn_per_stride_deg = 18.0;  // 20 strides × 18° = one full loop
+  double rise_per_stride_m = 0.0;     // climbing (stairs) when positive: height gained a stride
   Eigen::Quaterniond mounting = Eigen::Quaterniond::Identity();  // sensor on the foot
   double gravity_mps2 = 9.80619920;                              // normal gravity at 45° (WGS84)
   // White noise added to the readings (densities) and constant biases.
@@ -32,6 +33,9 @@ struct GaitSettings {
   // A world-frame acceleration error present only while the foot swings (what vibration and
   // scale effects at 5 g do to a real foot-mounted IMU), added to the specific force.
   Eigen::Vector3d swing_acceleration_error_mps2 = Eigen::Vector3d::Zero();
+  // Amplitude A of an error A sin(2πτ) over each swing (τ its phase): it leaves no velocity error
+  // at heel strike, so a ZUPT cannot see it, but moves the foot by A T²/2π a swing of T seconds.
+  Eigen::Vector3d swing_acceleration_wave_mps2 = Eigen::Vector3d::Zero();
   std::uint64_t seed = 1;
 };
 
