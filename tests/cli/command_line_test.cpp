@@ -63,7 +63,8 @@ TEST(CommandLine, RepeatedFixKeepsEveryFix) {
       << two_fixes;
   EXPECT_EQ(two_fixes.find("fewer than two GPS fixes"), std::string::npos) << two_fixes;
   // The smoothed track ends on the exit fix only when that second --fix was kept: seed 7 ends
-  // 0.3 m from it with both fixes and about 11 m away (dead-reckoning drift) with the first only.
+  // 0.3 m from it with both fixes and about 4 m away (dead-reckoning drift; 11 m before issue
+  // 15's kick band) with the first only.
   const auto end_error_m = [&](const std::string& run) {
     const Track track = read_track_csv(dir / run / "track.csv");
     EXPECT_TRUE(track.origin.has_value());
@@ -74,7 +75,7 @@ TEST(CommandLine, RepeatedFixKeepsEveryFix) {
     return (track.position_enu_m.back() - fix_m).head<2>().norm();
   };
   EXPECT_LT(end_error_m("two"), 1.5);
-  EXPECT_GT(end_error_m("one"), 5.0);
+  EXPECT_GT(end_error_m("one"), 3.0);
 }
 
 TEST(CommandLine, AnOptionGivenTwiceThatTakesOneValueIsAnError) {
