@@ -66,12 +66,19 @@ std::string read_file_text(const std::filesystem::path& path) {
 }
 
 void write_file_text(const std::filesystem::path& path, const std::string& text) {
+  write_file_in_pieces(path, [&text](const TextPieceSink& sink) { sink(text); });
+}
+
+void write_file_in_pieces(const std::filesystem::path& path,
+                          const std::function<void(const TextPieceSink&)>& write_pieces) {
   const std::filesystem::path temporary = path.string() + ".tmp";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(temporary.string() + ": cannot open for writing");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (!out) throw std::runtime_error(temporary.string() + ": write failed");
+    write_pieces([&out, &temporary](std::string_view piece) {
+      out.write(piece.data(), static_cast<std::streamsize>(piece.size()));
+      if (!out) throw std::runtime_error(temporary.string() + ": write failed");
+    });
   }
   std::filesystem::rename(temporary, path);
 }

@@ -3,7 +3,9 @@
 // `.csv` and `.csv.gz` take one code path. Files are opened read-only; nothing is ever written.
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <string_view>
 
 namespace divenav {
 
@@ -16,5 +18,11 @@ namespace divenav {
 
 // Writes atomically: to "path.tmp" first, then renames, so a crash never leaves half a file.
 void write_file_text(const std::filesystem::path& path, const std::string& text);
+
+// The same for text made in pieces: `write_pieces` calls its argument with each piece in turn,
+// so a large file (a 2-hour track is 117 MB) is never held whole in memory.
+using TextPieceSink = std::function<void(std::string_view piece)>;
+void write_file_in_pieces(const std::filesystem::path& path,
+                          const std::function<void(const TextPieceSink&)>& write_pieces);
 
 }  // namespace divenav

@@ -51,11 +51,11 @@ void append_row(std::string& out, const Track& track, std::size_t i,
 
 }  // namespace
 
-std::string format_track_csv(const Track& track) {
-  std::string out;
-  out.reserve(track.size() * 180 + 256);
-  std::optional<Georeference> georeference;
-  out += "# divenav-track: 1\n";
+namespace {
+
+// The lines above the rows; the georeference the rows' lat/lon need, when the track has one.
+std::string track_csv_header(const Track& track, std::optional<Georeference>& georeference) {
+  std::string out = "# divenav-track: 1\n";
   if (track.origin) {
     georeference.emplace(track.origin->lat_deg, track.origin->lon_deg);
     out += "# origin: lat=";
@@ -66,12 +66,36 @@ std::string format_track_csv(const Track& track) {
   }
   out += kTrackHeader;
   out += georeference ? ",lat,lon\n" : "\n";
+  return out;
+}
+
+constexpr std::size_t kBytesPerRow = 180;  // a reservation, not a limit
+
+}  // namespace
+
+std::string format_track_csv(const Track& track) {
+  std::optional<Georeference> georeference;
+  std::string out = track_csv_header(track, georeference);
+  out.reserve(track.size() * kBytesPerRow + out.size());
   for (std::size_t i = 0; i < track.size(); ++i) append_row(out, track, i, georeference);
   return out;
 }
 
 void write_track_csv(const std::filesystem::path& path, const Track& track) {
-  write_file_text(path, format_track_csv(track));
+  write_file_in_pieces(path, [&track](const TextPieceSink& sink) {
+    std::optional<Georeference> georeference;
+    sink(track_csv_header(track, georeference));
+    constexpr std::size_t kRowsPerPiece = 8192;  // about 1.5 MB
+    std::string piece;
+    piece.reserve(kRowsPerPiece * kBytesPerRow);
+    for (std::size_t i = 0; i < track.size(); ++i) {
+      append_row(piece, track, i, georeference);
+      if ((i + 1) % kRowsPerPiece == 0 || i + 1 == track.size()) {
+        sink(piece);
+        piece.clear();
+      }
+    }
+  });
 }
 
 namespace {
