@@ -273,6 +273,18 @@ struct Guard {
   }
 };
 
+// A fix taken before the first row or after the last (an exit fix a moment after the log
+// stops: at 12.5 Hz the simulator's exit fix fell 0.1 s past the last row and, matched to no
+// epoch, was dropped without a word) is used at the nearest epoch, its σ widened by a diver's
+// unseen motion over the time between (the gap model's speed σ).
+LocalFix fix_at_epoch(const LocalFix& fix, double epoch_t_s, double half_epoch_s,
+                      const Model& model) {
+  LocalFix used = fix;
+  const double outside_s = std::max(0.0, std::abs(fix.t_s - epoch_t_s) - half_epoch_s);
+  used.sigma_m = std::hypot(fix.sigma_m, model.settings.gap_speed_sigma_mps * outside_s);
+  return used;
+}
+
 // `noise_scale[k]` multiplies epoch k's process noise (the innovation check's inflation).
 FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalFix>& fixes,
                       const Model& model, const std::vector<double>& noise_scale, State x,
@@ -299,10 +311,13 @@ FilterPass run_filter(const std::vector<Epoch>& epochs, const std::vector<LocalF
     }
     pass.predicted.push_back(x);
     pass.predicted_cov.push_back(p);
-    while (next_fix < fixes.size() && fixes[next_fix].t_s <= epochs[k].t_s + half_epoch_s) {
-      pass.fix_chi_square.push_back(fix_chi_square(x, p, fixes[next_fix]));
+    const bool last = k + 1 == epochs.size();
+    while (next_fix < fixes.size() &&
+           (last || fixes[next_fix].t_s <= epochs[k].t_s + half_epoch_s)) {
+      const LocalFix fix = fix_at_epoch(fixes[next_fix], epochs[k].t_s, half_epoch_s, model);
+      pass.fix_chi_square.push_back(fix_chi_square(x, p, fix));
       pass.fix_epoch.push_back(k);
-      update_with_fix(x, p, fixes[next_fix]);
+      update_with_fix(x, p, fix);
       guard.keep(x, p, epochs[k].t_s, "fix update");
       ++next_fix;
     }
@@ -417,6 +432,20 @@ void report(const InputAudit& audit, const Guard& guard, std::vector<std::string
   }
 }
 
+// A fix more than a second outside the log is used at its nearest end (fix_at_epoch): say so.
+void warn_fixes_outside(const DeadReckoningInput& input, std::vector<std::string>& warnings) {
+  for (const LocalFix& fix : input.fixes) {
+    const double outside_s = std::max(input.t_s.front() - fix.t_s, fix.t_s - input.t_s.back());
+    if (outside_s <= 1.0) continue;
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "dead reckoning: the fix at t = %.1f s lies %.1f s outside the log; it is used "
+                  "at the log's nearest end with its σ widened for the motion in between",
+                  fix.t_s, outside_s);
+    warnings.emplace_back(text);
+  }
+}
+
 }  // namespace
 
 double heading_bias_prior_deg(const DeadReckoningInput& input) {
@@ -478,6 +507,7 @@ DeadReckoningResult reconstruct_dive(const DeadReckoningInput& input,
   p(kMount, kMount) = std::pow(deg_to_rad(input.mount_yaw_sigma_deg), 2);
   if (input.heading_absolute) added_heading_variance(epochs, bias_sigma_rad);
   const Model model{settings, bias_sigma_rad, settings.stride_m};
+  warn_fixes_outside(input, result.warnings);
   Guard guard;
   std::vector<double> noise_scale;
   std::vector<InconsistentFix> inconsistent;

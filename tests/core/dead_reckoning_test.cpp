@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -82,6 +83,31 @@ TEST(DeadReckoning, TwoFixesRecoverStrideAndCurrentDirectionally) {
 // Honesty of the covariance on the filter's own model: draw stride, current and heading bias
 // from the priors, simulate, reconstruct; the truth must fall inside the 95 % ellipse about 95 %
 // of the time. (The simulator-level coverage is measured by `divenav evaluate`.)
+// An exit fix taken a moment after the log's last row (the simulator's at 12.5 Hz fell 0.1 s
+// past it) is still used, at the last epoch with its σ widened for the time between; before,
+// it matched no epoch and was dropped without a word, leaving the track on the entry fix alone.
+TEST(DeadReckoning, ExitFixJustAfterTheLastRowIsUsed) {
+  DeadReckoningInput input;
+  for (int i = 0; i <= 1000; ++i) {
+    input.t_s.push_back(0.1 * i);
+    input.heading_deg.push_back(90.0);  // due east at 1 stride/s for 100 s
+    input.speed_per_stride.push_back(1.0);
+  }
+  input.heading_sigma_deg.assign(input.t_s.size(), 1.0);
+  DeadReckoningSettings settings;
+  settings.stride_m = 0.8;  // the truth is 1.0 m: 100 m, not 80 m
+  for (const double after_s : {0.3, 20.0}) {
+    input.fixes = {{0.0, {0.0, 0.0}, 1.0}, {100.0 + after_s, {100.0, 0.0}, 1.0}};
+    const DeadReckoningResult result = reconstruct_dive(input, settings);
+    // Used: the end moves from the prior's 80 m to the fix (within its widened σ: 0.3 m/s).
+    EXPECT_NEAR(result.position_en_m.back().x(), 100.0, 1.0 + 0.3 * after_s) << after_s;
+    const bool warned = std::any_of(
+        result.warnings.begin(), result.warnings.end(),
+        [](const std::string& w) { return w.find("outside the log") != std::string::npos; });
+    EXPECT_EQ(warned, after_s > 1.0) << after_s;
+  }
+}
+
 TEST(DeadReckoning, EllipsesCoverTheTruthAsOftenAsTheySay) {
   std::mt19937_64 random(42);
   std::normal_distribution<double> normal(0.0, 1.0);
