@@ -40,6 +40,7 @@ struct Accumulator {
   DiveCaseResult result;
   std::size_t rows = 0;
   double inside_rows = 0.0;
+  std::vector<double> medians_sq;  // per dive
 };
 
 void score(Accumulator& acc, const Simulation& sim, const ProcessResult& processed,
@@ -57,6 +58,7 @@ void score(Accumulator& acc, const Simulation& sim, const ProcessResult& process
       100.0 * std::abs(static_cast<double>(processed.summary.kicks) - true_kicks) / true_kicks;
   acc.rows += error.rows;
   acc.inside_rows += error.coverage_95 * static_cast<double>(error.rows);
+  acc.medians_sq.push_back(error.median_mahalanobis_sq);
 }
 
 ProcessResult process_case(Simulation& sim, const DiveCase& kase, std::uint64_t seed) {
@@ -118,6 +120,9 @@ std::vector<DiveCaseResult> evaluate_dives(const DiveEvaluationSettings& setting
     r.mean_distance_m /= n;
     r.mean_kick_error_percent /= n;
     r.coverage_95 = acc.rows ? acc.inside_rows / static_cast<double>(acc.rows) : 0.0;
+    std::vector<double>& m = acc.medians_sq;
+    std::nth_element(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(m.size() / 2), m.end());
+    r.median_mahalanobis_sq = m[m.size() / 2];
     results.push_back(r);
   }
   return results;
@@ -129,17 +134,20 @@ std::string format_evaluation_markdown(const std::vector<DiveCaseResult>& result
       std::string(families ? "| family " : "") +
       "| grade | current | fixes | dives | mean distance m | RMS error % of distance (mean / "
       "worst) | "
-      "final error % | 95% ellipse coverage | heading RMS ° | kick count error % |\n" +
-      (families ? "|---" : "") + "|---|---|---|---|---|---|---|---|---|---|\n";
+      "final error % | 95% ellipse coverage | median d² (honest: 1.39) | heading RMS ° | kick "
+      "count "
+      "error % |\n" +
+      (families ? "|---" : "") + "|---|---|---|---|---|---|---|---|---|---|---|\n";
   char line[512];
   for (const DiveCaseResult& r : results) {
     if (families) out += "| " + r.kase.family + " ";
-    std::snprintf(line, sizeof line,
-                  "| %s | %s | %s | %zu | %.0f | %.2f / %.2f | %.2f | %.1f %% | %.1f | %.1f |\n",
-                  r.kase.grade.c_str(), current_label(r.kase).c_str(),
-                  r.kase.exit_fix ? "entry + exit" : "entry, stride ±5 %", r.dives,
-                  r.mean_distance_m, r.mean_rms_percent, r.max_rms_percent, r.mean_final_percent,
-                  100.0 * r.coverage_95, r.mean_heading_rms_deg, r.mean_kick_error_percent);
+    std::snprintf(
+        line, sizeof line,
+        "| %s | %s | %s | %zu | %.0f | %.2f / %.2f | %.2f | %.1f %% | %.2f | %.1f | %.1f |\n",
+        r.kase.grade.c_str(), current_label(r.kase).c_str(),
+        r.kase.exit_fix ? "entry + exit" : "entry, stride ±5 %", r.dives, r.mean_distance_m,
+        r.mean_rms_percent, r.max_rms_percent, r.mean_final_percent, 100.0 * r.coverage_95,
+        r.median_mahalanobis_sq, r.mean_heading_rms_deg, r.mean_kick_error_percent);
     out += line;
   }
   return out;

@@ -34,6 +34,9 @@ struct DiveCaseResult {
   double max_rms_percent = 0.0;
   double mean_final_percent = 0.0;
   double coverage_95 = 0.0;  // over all rows of all dives
+  // The dives' median squared Mahalanobis distance (TrackError), their median: 1.39 when the
+  // ellipses are honest, below when they are wider than the errors.
+  double median_mahalanobis_sq = 0.0;
   double mean_heading_rms_deg = 0.0;
   double mean_distance_m = 0.0;
   double mean_kick_error_percent = 0.0;  // |estimated − true| / true

@@ -208,7 +208,7 @@ TEST(PlanCli, ProcessTakesTheStrideFromADiverProfile) {
             0)
       << output;
   // The profile's stride (40/50 = 0.8 m, no spread: the 2 % floor) is the smoother's prior: the
-  // estimate stays near it and far more certain than with the default prior (0.85 ± 0.17 m).
+  // estimate stays near it and far more certain than with the default prior (0.85 ± 0.12 m).
   const auto summary = nlohmann::json::parse(read_file_text(dir / "summary.json"));
   ASSERT_TRUE(summary.contains("stride_m")) << summary.dump();
   const double with_profile = summary["stride_m"]["sigma"].get<double>();

@@ -30,14 +30,14 @@ DeadReckoningInput east_swim(double duration_s, Stride stride_at,
 }
 
 DeadReckoningSettings known_current() {
-  DeadReckoningSettings settings;  // stride prior 0.85 ± 0.17 m
+  DeadReckoningSettings settings;  // stride prior 0.85 ± 0.12 m
   settings.current_sigma_mps = 0.002;
   settings.current_walk_mps_per_rts = 0.0;
   return settings;
 }
 
 // A 1200 s swim in a straight line between two fixes, the current known: the fixes tell the
-// stride (0.97 m here, 0.85 ± 0.17 m the prior) to a centimetre, and the summary's prior stays
+// stride (0.97 m here, 0.85 ± 0.12 m the prior) to a centimetre, and the summary's prior stays
 // what it was.
 TEST(DeadReckoningWalks, FixesMoveTheStrideWhenTheyCanTellIt) {
   std::vector<Eigen::Vector2d> truth;
@@ -49,7 +49,7 @@ TEST(DeadReckoningWalks, FixesMoveTheStrideWhenTheyCanTellIt) {
   EXPECT_LT(result.stride_sigma_m, 0.02);
   EXPECT_LT(std::abs(result.stride_m - 0.97), 3.0 * result.stride_sigma_m);
   EXPECT_DOUBLE_EQ(result.stride_prior.value_m, 0.85);
-  EXPECT_DOUBLE_EQ(result.stride_prior.sigma_m, 0.17);
+  EXPECT_DOUBLE_EQ(result.stride_prior.sigma_m, 0.12);
   EXPECT_NEAR(result.position_en_m[6000].x(), truth[6000].x(), 5.0);
 }
 
