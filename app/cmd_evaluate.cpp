@@ -22,6 +22,8 @@ struct EvaluateOptions {
   std::optional<std::string> out;
   std::string family = "standard";
   bool quiet = false;
+  std::optional<double> stride_sigma_m;
+  std::optional<double> current_walk;
 };
 
 void declare(CLI::App& app, EvaluateOptions& o) {
@@ -39,6 +41,14 @@ void declare(CLI::App& app, EvaluateOptions& o) {
   app.add_option("--family", o.family, "simulator model family (docs/simulator.md)")
       ->check(CLI::IsMember(model_family_names()));
   app.add_flag("--quiet", o.quiet, "no progress lines on stderr");
+  app.add_option("--stride-sigma", o.stride_sigma_m,
+                 "the stride prior's 1-sigma in m, instead of the default (noise-model fits)")
+      ->type_name("M")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--current-walk", o.current_walk,
+                 "the current's random walk in m/s/sqrt(s), instead of the default")
+      ->type_name("V")
+      ->check(CLI::NonNegativeNumber);
 }
 
 int run_evaluate(const EvaluateOptions& o) {
@@ -49,6 +59,8 @@ int run_evaluate(const EvaluateOptions& o) {
   settings.duration_s = o.duration_s;
   settings.rate_hz = o.rate_hz;
   settings.family = o.family;
+  settings.stride_sigma_m = o.stride_sigma_m;
+  settings.current_walk_mps_per_rts = o.current_walk;
   if (const auto& grades = o.grades) {
     settings.grades.clear();
     std::string rest = *grades;

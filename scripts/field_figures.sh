@@ -3,7 +3,8 @@
 # development, written to docs/benchmarks-field.md:
 #   development (tuning) set: families standard and gaps, seeds 1–10 (session 3: the numerics and
 #     the gap model); standard, askew, varying and field, seeds 1–16 (session 4: the mounting
-#     state, the stride and current walks, the innovation check);
+#     state, the stride and current walks, the innovation check); the same in session 5 (the
+#     noise model's fit, scripts/ellipse_fit.sh: the stride prior's σ);
 #   held-out set, reported here: every family (standard, askew, varying, gaps, anomaly, field,
 #     drag, drag-field; docs/simulator.md) on seeds $FIRST_SEED.. never used while developing.
 # Each line is `divenav evaluate --family F`: dives reconstructed with entry + exit fixes and with
@@ -37,8 +38,10 @@ trap 'rm -f "$tmp"' EXIT
   echo "The families are described in [simulator.md](simulator.md); development used the families"
   echo "standard, gaps, askew, varying and field on seeds 1–16. Columns as in [benchmarks.md](benchmarks.md):"
   echo "RMS error over all rows as % of the true horizontal path, coverage = fraction of rows whose"
-  echo "truth lies inside the 95 % ellipse (aim 0.90–0.98; field conditions 0.85–0.99), heading RMS"
-  echo "of the device's heading against the truth."
+  echo "truth lies inside the 95 % ellipse (aim 0.90–0.98; field conditions 0.85–0.99), median d² ="
+  echo "the dives' median squared Mahalanobis distance of the truth (χ²(2) median 1.39 for honest"
+  echo "ellipses; below it the ellipses are wider than the errors), heading RMS of the device's heading"
+  echo "against the truth."
   echo
 } >"$tmp"
 for family in $FAMILIES; do

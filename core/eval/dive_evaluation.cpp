@@ -61,9 +61,14 @@ void score(Accumulator& acc, const Simulation& sim, const ProcessResult& process
   acc.medians_sq.push_back(error.median_mahalanobis_sq);
 }
 
-ProcessResult process_case(Simulation& sim, const DiveCase& kase, std::uint64_t seed) {
+ProcessResult process_case(Simulation& sim, const DiveCase& kase, std::uint64_t seed,
+                           const DiveEvaluationSettings& evaluation) {
   ProcessSettings settings;
   settings.declination_deg = sim.settings.field.declination_deg;
+  if (evaluation.stride_sigma_m)
+    settings.dead_reckoning.stride_sigma_m = *evaluation.stride_sigma_m;
+  if (evaluation.current_walk_mps_per_rts)
+    settings.dead_reckoning.current_walk_mps_per_rts = *evaluation.current_walk_mps_per_rts;
   SensorLog log = sim.log;
   if (!kase.exit_fix) {
     log.fixes.resize(1);
@@ -101,7 +106,7 @@ std::vector<DiveCaseResult> evaluate_dives(const DiveEvaluationSettings& setting
           if (!accumulators.count(key)) order.push_back(key);
           Accumulator& acc = accumulators[key];
           acc.result.kase = kase;
-          score(acc, sim, process_case(sim, kase, seed), truth);
+          score(acc, sim, process_case(sim, kase, seed, settings), truth);
         }
         if (progress)
           progress(grade + (with_current ? " current" : " still") + " seed " +

@@ -4,6 +4,7 @@
 // scored against the truth. `divenav evaluate` prints the table for docs/benchmarks.md.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,11 @@ struct DiveEvaluationSettings {
   // The simulator's model family (sim/field_conditions.hpp); a family with its own current
   // (turning and growing) uses it for the "with current" dives.
   std::string family = "standard";
+  // The noise model under test, when not the pipeline's defaults (scripts/ellipse_fit.sh, the
+  // development fit of docs/position.md): the stride prior's σ (dives with an exit fix) and the
+  // current's random walk.
+  std::optional<double> stride_sigma_m;
+  std::optional<double> current_walk_mps_per_rts;
 };
 
 struct DiveCase {

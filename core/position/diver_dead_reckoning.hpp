@@ -45,7 +45,8 @@ inline constexpr double kUncalibratedCompassSigma_deg = 25.0;
 
 struct DeadReckoningSettings {
   double stride_m = 0.85;  // prior distance per kick cycle
-  // Prior 1σ, 14 % of the prior stride. Development fit (session 5, scripts in docs/position.md):
+  // Prior 1σ, 14 % of the prior stride. Development fit (session 5, scripts/ellipse_fit.sh and
+  // docs/position.md, "Calibration of the ellipses"):
   // on dives whose current changes (families varying and field, seeds 1–16, entry + exit fixes)
   // the 95 % ellipses held 0.983 / 0.945 of rows with 0.17 (20 %) and 0.955 / 0.939 with 0.12;
   // 0.12 also spans the strides seen (simulator 0.7–1.0 m, the independent evaluation's
@@ -64,7 +65,9 @@ struct DeadReckoningSettings {
   // Current drift, m/s/√s: a semi-diurnal tidal stream of amplitude 0.5 m/s changes by up to
   // 2π·0.5/44700 s ≈ 7·10⁻⁵ m/s² (0.17 m/s in 40 minutes at mid-tide), and a diver crossing a
   // reef or a wreck's lee meets eddies of the same order: a walk whose 1σ over a 40-minute dive
-  // is 0.1 m/s per axis, 0.1 / √2400 s.
+  // is 0.1 m/s per axis, 0.1 / √2400 s. The development fit agrees where the current changes
+  // (error/σ 0.97–1.22 on the varying and field dives); where it is steady, two fixes cannot
+  // tell, and the ellipses are about 2.2 times too wide (docs/position.md).
   double current_walk_mps_per_rts = 2e-3;
   double heading_bias_time_constant_s = 900.0;
   double speed_noise_mps_per_rthz = 0.02;  // white error of the speed model

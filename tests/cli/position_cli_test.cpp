@@ -76,5 +76,35 @@ TEST(PositionCli, FootTracksTheRealShortWalk) {
   EXPECT_GT(line_count(dir / "track.csv"), 16000u);
 }
 
+// `divenav evaluate --stride-sigma --current-walk` (scripts/ellipse_fit.sh): the noise model
+// under test reaches the dead reckoning — without the current's walk the same dive's
+// ellipses are narrower, so its median d² rises — and a negative value is refused.
+TEST(PositionCli, EvaluateTakesTheNoiseModelUnderTest) {
+  const std::string base =
+      "evaluate --seeds 1 --first-seed 7 --duration 900 --rate 12.5 --grades mems-good --quiet";
+  const auto median_d2 = [](const std::string& table) {
+    // The first data row's 10th cell: "| grade | current | fixes | dives | distance | RMS |
+    // final | coverage | median d² |".
+    std::istringstream lines(table);
+    std::string line;
+    std::getline(lines, line);
+    std::getline(lines, line);
+    std::getline(lines, line);
+    std::istringstream cells(line);
+    std::string cell;
+    for (int i = 0; i < 10; ++i) std::getline(cells, cell, '|');
+    return std::stod(cell);
+  };
+  std::string with_walk;
+  std::string without_walk;
+  ASSERT_EQ(test::run_divenav(base, &with_walk), 0) << with_walk;
+  ASSERT_EQ(test::run_divenav(base + " --current-walk 0 --stride-sigma 0.05", &without_walk), 0)
+      << without_walk;
+  EXPECT_GT(median_d2(without_walk), 1.5 * median_d2(with_walk)) << with_walk << without_walk;
+  std::string refused;
+  EXPECT_NE(test::run_divenav(base + " --current-walk -1", &refused), 0);
+  EXPECT_NE(refused.find("--current-walk"), std::string::npos) << refused;
+}
+
 }  // namespace
 }  // namespace divenav

@@ -70,7 +70,7 @@ Coverage coverage_over_dives(const std::string& family, double steady_current_mp
 // Coverage alone cannot show ellipses too wide when the errors are light-tailed: a family's
 // current turns and grows at a rate drawn from a bounded range, so its position error is a
 // smooth hump of bounded size, and the 95 % ellipse of the right σ holds nearly all of it (on
-// seeds 101–106: median d² 1.6–1.8, RMS of error/σ 1.0 along and across the track, coverage
+// seeds 101–106: median d² 1.6–1.8, RMS of error/σ 0.95–1.07 along and across the track, coverage
 // 0.997–1.000). So the "too wide" side is the median squared Mahalanobis distance, which for
 // honest ellipses is the χ²(2) median, 1.39: within a factor 2 of it (σ within √2), and the
 // "too narrow" side is the issues' lower coverage bound.
@@ -98,7 +98,7 @@ TEST(EllipseCoverage, ChangingCurrentEllipsesCoverTruthAndAreNotTooWide) {
 
 // A steady current (standard dives, 0.15 m/s): entry and exit fixes cannot tell it from one that
 // changed by the 0.1 m/s the walk allows in 40 minutes, so here the ellipses are wider than the
-// errors (development seeds: coverage 1.00, median d² about 0.2; docs/position.md). What must
+// errors (development seeds: coverage 1.00, median d² 0.15–0.24; docs/position.md). What must
 // hold is that they are not overconfident, and not wider than that walk explains.
 TEST(EllipseCoverage, SteadyCurrentEllipsesAreNotOverconfident) {
   const Coverage coverage = coverage_over_dives("standard", 0.15);
