@@ -8,7 +8,7 @@
 // field.md reports seeds 3001+. These tests use seeds 101–106, in neither. Rows of one dive are
 // nearly all inside or all outside (the error is a few numbers per dive: the current's change,
 // the stride), so each test pools six 40-minute dives, phone and good-MEMS grades alternating;
-// 12.5 Hz keeps the kicks (≤ 1.2 Hz) and the test short (about 1 s per dive in Release).
+// 12.5 Hz keeps the kicks (≤ 1.2 Hz) and the test short (about 0.5 s of CPU per dive in Release).
 #include <gtest/gtest.h>
 
 #include <random>
