@@ -12,6 +12,11 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingUI RenderingFreeType RenderingAnnotation
   InteractionStyle)
 
+# Xlib and GLX directly only to bring the GL driver up on a thread of its own at start-up
+# (vtk/gl_warm_up.*); Qt's xcb platform and VTK use both already.
+find_package(X11 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS GLX)
+
 file(GLOB_RECURSE DIVENAV_UI_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 add_library(divenav_ui STATIC ${DIVENAV_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/divenav.qrc)
@@ -22,7 +27,7 @@ target_compile_definitions(divenav_ui PRIVATE DIVENAV_PROJECT_VERSION="${PROJECT
 target_link_libraries(divenav_ui
   PUBLIC divenav_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
          Qt6::Concurrent
-  PRIVATE ${VTK_LIBRARIES})
+  PRIVATE ${VTK_LIBRARIES} X11::X11 OpenGL::GLX)
 # VTK headers are system headers for us: their warnings are not ours to fix.
 get_target_property(_divenav_vtk_includes VTK::CommonCore INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(divenav_ui SYSTEM PRIVATE ${_divenav_vtk_includes})

@@ -52,6 +52,7 @@
 #include "window/recent_files.hpp"
 #include "window/session_autosave.hpp"
 #include "window/session_keeper.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -337,6 +338,7 @@ void MainWindow::show_progress(double fraction, const QString& stage) {
 }
 
 void MainWindow::on_job_finished(const LoadOutcome& outcome) {
+  const StepTrace step("the window takes the loaded dive");
   for (QWidget* w : std::initializer_list<QWidget*>{progress_label_, progress_, cancel_button_})
     w->hide();
   const bool restored = std::exchange(restoring_, false);

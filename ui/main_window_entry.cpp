@@ -16,9 +16,11 @@
 
 #include "app_setup.hpp"
 #include "main_window.hpp"
+#include "vtk/gl_warm_up.hpp"
 #include "window/draw_watch.hpp"
 #include "window/plan_document.hpp"
 #include "window/stall_watch.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -195,13 +197,17 @@ int run_main_window(int argc, char** argv) {
     std::cerr << "divenav: " << error.what() << " (see divenav --help)\n";
     return 2;
   }
+  // Before Qt opens its own connection to the X server (see gl_warm_up.hpp).
+  GlWarmUp gl_warm_up;
   set_default_surface_format();
   QApplication application(argc, argv);
   set_application_identity();
   const StallWatch stalls;
   // A screenshot is of the window as it opens the first time, not as it was left.
+  std::optional<StepTrace> construct_step(std::in_place, "window constructed");
   MainWindow window(nullptr,
                     options.screenshot ? MainWindow::Layout::fresh : MainWindow::Layout::restored);
+  construct_step.reset();
   if (options.size) window.resize(*options.size);
   // With a plan and no file, the planning mode opens on the plan alone (no demo dive).
   const bool plan_only = options.plan && !options.file;
@@ -217,7 +223,10 @@ int run_main_window(int argc, char** argv) {
   const bool keeps_session = !options.screenshot || options.restore;
   if (keeps_session) window.start_autosave();
   startup_times.created_s = stalls.elapsed_ms() / 1000.0;
-  window.show();
+  {
+    const StepTrace step("window.show()");
+    window.show();
+  }
   startup_times.shown_s = stalls.elapsed_ms() / 1000.0;
   if (keeps_session &&
       window.offer_restore(options.restore.value_or(MainWindow::RestoreAnswer::ask))) {

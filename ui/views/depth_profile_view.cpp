@@ -13,6 +13,7 @@
 #include "models/dive_document.hpp"
 #include "models/series_sampling.hpp"
 #include "models/text_format.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -78,6 +79,7 @@ DepthProfileView::DepthProfileView(DiveDocument* document, TimeCursor* cursor, Q
 }
 
 void DepthProfileView::on_document_changed() {
+  const StepTrace step("depth view takes the dive");
   const auto& data = *document_->data();
   const Track& track = data.track;
   const DepthBands& bands = document_->views()->depth;

@@ -11,6 +11,7 @@
 #include "models/dive_document.hpp"
 #include "models/view_preparation.hpp"
 #include "views/curve_chart_view.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -61,6 +62,7 @@ QString HeadingComparisonView::note() const {
 }
 
 void HeadingComparisonView::on_document_changed() {
+  const StepTrace step("heading view takes the dive");
   const DiveData& data = *document_->data();
   const QSignalBlocker block(band_box_);
   band_box_->clear();

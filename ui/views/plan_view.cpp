@@ -13,6 +13,7 @@
 
 #include "models/dive_document.hpp"
 #include "models/time_cursor.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -64,6 +65,7 @@ void PlanCanvas::fit() {
 }
 
 void PlanCanvas::paintEvent(QPaintEvent*) {
+  const StepTrace step("plan view paint");
   QPainter painter(this);
   text_boxes_ =
       paint_plan(painter, layout(), frame(), *document_->data(), style_, cursor_->time_s());

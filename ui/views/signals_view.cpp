@@ -7,6 +7,7 @@
 #include "models/dive_document.hpp"
 #include "models/prepared_views.hpp"
 #include "views/curve_chart_view.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -45,6 +46,7 @@ QString SignalsView::note() const {
 }
 
 void SignalsView::on_document_changed() {
+  const StepTrace step("signals view takes the dive");
   const DiveData& data = *document_->data();
   if (!data.log || data.log->size() < 2 || !document_->views()->sensor.t_s) {
     const QString reason =

@@ -8,6 +8,7 @@
 
 #include "models/dive_document.hpp"
 #include "models/text_format.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -83,6 +84,7 @@ std::vector<QLabel*> SummaryPanel::labels() const {
 }
 
 void SummaryPanel::on_document_changed() {
+  const StepTrace step("summary takes the dive");
   while (figures_->rowCount() > 0) figures_->removeRow(0);
   const DiveData& data = *document_->data();
   title_->setText(data.title.empty() ? tr("No dive loaded") : q(data.title));

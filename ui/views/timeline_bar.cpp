@@ -15,6 +15,7 @@
 #include "models/series_sampling.hpp"
 #include "models/text_format.hpp"
 #include "models/time_cursor.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -115,6 +116,7 @@ void TimelineBar::advance() {
 }
 
 void TimelineBar::on_document_changed() {
+  const StepTrace step("timeline takes the dive");
   set_playing(false);
   const DiveData& data = *document_->data();
   georeference_.reset();

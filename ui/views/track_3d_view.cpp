@@ -17,6 +17,7 @@
 #include "models/series_sampling.hpp"
 #include "models/time_cursor.hpp"
 #include "vtk/vtk_view_widget.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -159,6 +160,7 @@ void Track3dView::reset_view() {
 }
 
 void Track3dView::on_document_changed() {
+  const StepTrace step("3-D view takes the dive");
   const auto& data = document_->data();
   // The load job built the geometry (its level of detail is the costly part) at the exaggeration
   // suggested for this track.

@@ -1,4 +1,5 @@
 #include "vtk/vtk_view_widget.hpp"
+#include "window/step_trace.hpp"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -110,6 +111,7 @@ void VtkViewWidget::on_context_destroyed() {
 }
 
 void VtkViewWidget::initializeGL() {
+  const StepTrace step("3-D view: VTK takes the OpenGL context");
   auto* window = impl_->window.Get();
   window->SetForceMaximumHardwareLineWidth(1);
   window->SetReadyForRendering(true);
@@ -172,6 +174,7 @@ void VtkViewWidget::resizeGL(int, int) {
 }
 
 void VtkViewWidget::paintGL() {
+  const StepTrace step("3-D view frame");
   auto* window = impl_->window.Get();
   if (!window->GetReadyForRendering()) return;
   vtkOpenGLState* state = window->GetState();

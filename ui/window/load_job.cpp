@@ -8,6 +8,7 @@
 #include "io/input_error.hpp"
 #include "models/dive_loader.hpp"
 #include "models/view_preparation.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -48,9 +49,13 @@ void LoadJob::start(const QString& path, LoadFunction load) {
   watcher_->setFuture(QtConcurrent::run([load = std::move(load), flag, progress]() -> LoadOutcome {
     LoadOutcome outcome;
     try {
-      auto data = std::make_shared<DiveData>(load(*flag, progress));
+      auto data = [&] {
+        const StepTrace step("load job: read and process");
+        return std::make_shared<DiveData>(load(*flag, progress));
+      }();
       // Everything the views draw, prepared here rather than on the GUI thread.
       progress(0.98, "preparing views");
+      const StepTrace step("load job: prepare the views");
       outcome.views = prepare_views(*data, flag.get());
       outcome.data = std::move(data);
     } catch (const SeveralDives& several) {
