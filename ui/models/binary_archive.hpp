@@ -78,6 +78,11 @@ class ArchiveReader {
     for (std::uint64_t k = 0; k < n; ++k) v.push_back(text());
     return v;
   }
+  // A vector<char> written by ArchiveWriter::values, read in place (no copy) as an archive.
+  ArchiveReader nested() {
+    const auto n = value<std::uint64_t>();
+    return ArchiveReader(take(n), n);
+  }
   [[nodiscard]] bool at_end() const { return offset_ == size_; }
 
  private:

@@ -184,9 +184,9 @@ std::vector<char> serialise(const std::string& key, const DiveData& data) {
   return out.bytes();
 }
 
-DiveData deserialise(const std::string& key, const std::vector<char>& bytes,
+DiveData deserialise(const std::string& key, const char* bytes, std::size_t size,
                      const DemoRecipe& recipe) {
-  ArchiveReader in(bytes.data(), bytes.size());
+  ArchiveReader in(bytes, size);
   if (in.text() != kMagic || in.value<std::uint32_t>() != kCacheFormat || in.text() != key) {
     throw std::runtime_error("cache of another build");
   }
@@ -205,8 +205,7 @@ DiveData deserialise(const std::string& key, const std::vector<char>& bytes,
   data.headings_absolute = in.value<bool>();
   TimeAxes axes;
   axes.read(in);
-  const std::vector<char> series_bytes = in.values<char>();
-  ArchiveReader series(series_bytes.data(), series_bytes.size());
+  ArchiveReader series = in.nested();
   const auto headings = series.value<std::uint64_t>();
   for (std::uint64_t k = 0; k < headings; ++k) {
     MethodHeading h;
@@ -245,9 +244,14 @@ std::filesystem::path demo_cache_path(const DemoRecipe& recipe) {
 std::optional<DiveData> read_demo_cache(const DemoRecipe& recipe) {
   QFile file(QString::fromStdString(demo_cache_path(recipe).string()));
   if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
-  const QByteArray bytes = file.readAll();
+  // Mapped, not read: the file is 100 MB, and each copy of it costs its page faults (on the
+  // project's VM about as much as the parsing).
+  const qint64 size = file.size();
+  const uchar* bytes = size > 0 ? file.map(0, size) : nullptr;
+  if (bytes == nullptr) return std::nullopt;
   try {
-    return deserialise(executable_key(), std::vector<char>(bytes.begin(), bytes.end()), recipe);
+    return deserialise(executable_key(), reinterpret_cast<const char*>(bytes),
+                       static_cast<std::size_t>(size), recipe);
   } catch (const std::exception&) {
     return std::nullopt;  // another build's, or damaged: made again and replaced
   }
