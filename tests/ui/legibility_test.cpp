@@ -26,7 +26,9 @@
 namespace divenav::ui {
 namespace {
 
-const QSize kSizes[] = {{320, 240}, {480, 520}, {640, 360}, {1000, 800}, {1280, 800}};
+// The last two: the plan's dock in a 1280x800 and a 1600x1000 window (wide and short).
+const QSize kSizes[] = {{320, 240},  {480, 520}, {640, 360}, {1000, 800},
+                        {1280, 800}, {460, 250}, {575, 300}};
 
 // The synthetic dive with a log that holds two surface GPS fixes (at the entry and the exit),
 // so the plan has every kind of label.
@@ -71,12 +73,12 @@ TEST(Legibility, PlanLabelsNeverOverlapAndTheLegendStaysOffTheMap) {
         EXPECT_TRUE(QRectF(QPointF(0, 0), size).contains(box)) << where;
       }
       // The first fit uses the panel: the track spans most of the map one way or the other (the
-      // rest is room for its ellipses, at most a quarter of its size on each side).
+      // rest is room for its ellipses, at most a tenth of its size on each side, and the edge).
       const PlanExtent& extent = views->plan;
       const Eigen::Vector2d span = extent.high_en_m - extent.low_en_m;
       const double used = std::max(span.x() / frame.metres_per_px / layout.map.width(),
                                    span.y() / frame.metres_per_px / layout.map.height());
-      EXPECT_GT(used, 0.55) << where;
+      EXPECT_GT(used, 0.68) << where;
     }
   }
 }

@@ -5,6 +5,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QScopedValueRollback>
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
@@ -70,6 +71,7 @@ void CurveChartView::set_curves(std::vector<Curve> curves, const QString& y_titl
     lines_.push_back(line);
   }
   make_legend_toggle();
+  fit_legend();
   set_unavailable_message(QString());
   set_time_span(start_s, end_s);
 }
@@ -96,6 +98,11 @@ void CurveChartView::make_legend_toggle() {
 void CurveChartView::refill(double from_s, double to_s) {
   // Attaching axes while set_curves builds the series moves the plot area: not ready yet.
   if (lines_.size() != curves_.size() || bands_.size() != curves_.size()) return;
+  // The new y range can widen the axis labels and so narrow the plot, which asks for a refill
+  // again from inside this one: the buckets of the width being replaced are close enough, and
+  // following them could go back and forth between two widths.
+  if (refilling_) return;
+  const QScopedValueRollback<bool> guard(refilling_, true);
   const std::size_t buckets = bucket_count();
   double low = std::numeric_limits<double>::infinity();
   double high = -low;
@@ -146,8 +153,17 @@ void CurveChartView::refill(double from_s, double to_s) {
   const double margin = std::max(0.05 * (high - low), 1e-6);
   const double labels = std::clamp(chart()->plotArea().height() / 40.0, 2.0, 8.0);
   const double step = nice_step((high - low + 2 * margin) / labels);
-  set_value_axis(y_axis_, std::floor((low - margin) / step) * step,
-                 std::ceil((high + margin) / step) * step, step);
+  // The range ends between ticks, not on one: a label at the plot's bottom corner would sit on
+  // the time axis's first label.
+  double bottom = low - margin;
+  double top = high + margin;
+  const auto clear_of_tick = [step](double edge, double direction) {
+    const double nearest = std::round(edge / step) * step;
+    return std::fabs(edge - nearest) < 0.3 * step ? nearest + direction * 0.3 * step : edge;
+  };
+  bottom = clear_of_tick(bottom, -1.0);
+  top = clear_of_tick(top, 1.0);
+  set_value_axis(y_axis_, bottom, top, step);
   y_axis_->setLabelFormat(step < 1.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
 }
 

@@ -55,6 +55,7 @@ class CurveChartView : public TimeChartView {
   class QValueAxis* y_axis_;
   bool fixed_y_ = false;
   bool robust_y_ = false;
+  bool refilling_ = false;
 };
 
 }  // namespace divenav::ui

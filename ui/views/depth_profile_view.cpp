@@ -74,6 +74,11 @@ DepthProfileView::DepthProfileView(DiveDocument* document, TimeCursor* cursor, Q
   fast_ascent_legend_->attachAxis(depth_axis_);
 
   connect(this, &TimeChartView::visible_span_changed, this, &DepthProfileView::refill);
+  connect(chart(), &QChart::plotAreaChanged, this, [this](const QRectF& plot) {
+    if (std::fabs(plot.height() - scaled_height_px_) < 1.0) return;
+    scaled_height_px_ = plot.height();
+    scale_value_axes();
+  });
   connect(document_, &DiveDocument::changed, this, &DepthProfileView::on_document_changed);
   on_document_changed();
 }
@@ -94,18 +99,26 @@ void DepthProfileView::on_document_changed() {
   set_unavailable_message(bands.has_depth ? QString()
                                           : tr("Depth is not available for this log: it has no "
                                                "pressure or depth column."));
-  set_value_axis(depth_axis_, 0.0, bands.deepest_m * 1.08, nice_step(bands.deepest_m / 5.0));
   const bool has_temperature = bands.temperature_c.has_value();
   temperature_->setVisible(has_temperature);
   temperature_axis_->setVisible(has_temperature);
-  if (has_temperature) {
+  scale_value_axes();
+  set_time_span(track.t_s.front(), track.t_s.back());
+}
+
+void DepthProfileView::scale_value_axes() {
+  const DepthBands& bands = document_->views()->depth;
+  if (document_->track().size() < 2) return;
+  // About one label per 40 pixels of plot height (a docked chart is short).
+  const double labels = std::clamp(chart()->plotArea().height() / 40.0, 2.0, 6.0);
+  set_value_axis(depth_axis_, 0.0, bands.deepest_m * 1.08, nice_step(bands.deepest_m / labels));
+  if (bands.temperature_c) {
     const auto [coldest, warmest] = *bands.temperature_c;
-    const double step = nice_step((warmest - coldest + 1.0) / 5.0);
+    const double step = nice_step((warmest - coldest + 1.0) / labels);
     set_value_axis(temperature_axis_, std::floor((coldest - 0.5) / step) * step,
                    std::ceil((warmest + 0.5) / step) * step, step);
     temperature_axis_->setLabelFormat(step < 1.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
   }
-  set_time_span(track.t_s.front(), track.t_s.back());
 }
 
 void DepthProfileView::refill(double from_s, double to_s) {

@@ -26,6 +26,8 @@ class DepthProfileView : public TimeChartView {
  private:
   void on_document_changed();
   void refill(double from_s, double to_s);
+  // Depth and temperature ticks for the plot's height.
+  void scale_value_axes();
   void paint_fast_ascents(QPainter* painter);
 
   DiveDocument* document_;
@@ -34,6 +36,7 @@ class DepthProfileView : public TimeChartView {
   QLineSeries* fast_ascent_legend_ = nullptr;
   class QValueAxis* depth_axis_ = nullptr;
   class QValueAxis* temperature_axis_ = nullptr;
+  double scaled_height_px_ = 0.0;  // the plot height the value axes were scaled for
 };
 
 }  // namespace divenav::ui

@@ -3,13 +3,13 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QSplitter>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
 #include "models/dive_document.hpp"
 #include "models/view_preparation.hpp"
+#include "views/chart_stack.hpp"
 #include "views/curve_chart_view.hpp"
 #include "window/step_trace.hpp"
 
@@ -40,17 +40,16 @@ HeadingComparisonView::HeadingComparisonView(DiveDocument* document, TimeCursor*
   band_box_->setObjectName("heading_band");
   top->addWidget(band_box_);
   layout->addLayout(top);
-  auto* splitter = new QSplitter(Qt::Vertical, this);
-  headings_ = new CurveChartView(cursor, splitter);
+  stack_ = new ChartStack(this);
+  headings_ = new CurveChartView(cursor, stack_);
   headings_->setObjectName("heading_chart");
-  residuals_ = new CurveChartView(cursor, splitter);
+  residuals_ = new CurveChartView(cursor, stack_);
   residuals_->setObjectName("residual_chart");
   residuals_->set_robust_y_range(true);
-  splitter->addWidget(headings_);
-  splitter->addWidget(residuals_);
-  splitter->setStretchFactor(0, 3);
-  splitter->setStretchFactor(1, 2);
-  layout->addWidget(splitter, 1);
+  stack_->add_chart(headings_, tr("Headings"), 3);
+  stack_->add_chart(residuals_, tr("Residuals"), 2);
+  top->addWidget(stack_->chooser());
+  layout->addWidget(stack_, 1);
   link_time_spans(headings_, residuals_);
   connect(band_box_, &QComboBox::currentIndexChanged, this, &HeadingComparisonView::rebuild);
   connect(document_, &DiveDocument::changed, this, &HeadingComparisonView::on_document_changed);
@@ -84,7 +83,7 @@ void HeadingComparisonView::rebuild() {
       prepared.unwrapped_deg.size() != data.headings.size()) {
     headings_->clear_curves(tr("No dive loaded."));
     residuals_->clear_curves(QString());
-    residuals_->hide();
+    stack_->set_available(residuals_, false);
     note_->clear();
     return;
   }
@@ -112,13 +111,13 @@ void HeadingComparisonView::rebuild() {
     }
     curves.push_back(std::move(curve));
   }
-  headings_->set_curves(std::move(curves), tr("Heading (°, unwrapped: +360 per turn)"), start_s,
-                        end_s);
+  // Short axis titles: a docked chart is not much taller than they are long (the note says more).
+  headings_->set_curves(std::move(curves), tr("Heading (°)"), start_s, end_s);
 
   const bool has_methods =
       std::any_of(data.headings.begin(), data.headings.end(),
                   [](const MethodHeading& h) { return h.role == HeadingRole::method; });
-  QString text;
+  QString text = tr("Headings unwrapped (+360° per turn). ");
   if (!has_methods) {
     text =
         tr("Per-method headings (raw gyro, compass, linear Kalman filter, EKF, smoother) are not "
@@ -134,11 +133,12 @@ void HeadingComparisonView::rebuild() {
         tr("Residuals need a reference heading: the simulator's truth (simulated "
            "dives) or the smoother of the per-method comparison. Neither is "
            "available for this input."));
-    residuals_->hide();  // the note says why; an empty frame would only take space
+    // The note says why; an empty frame would only take space.
+    stack_->set_available(residuals_, false);
     note_->setText(text);
     return;
   }
-  residuals_->show();
+  stack_->set_available(residuals_, true);
   std::vector<Curve> residual_curves;
   for (std::size_t k = 0; k < data.headings.size(); ++k) {
     if (!prepared.residual_deg[k]) continue;  // the reference itself, or the truth
@@ -157,14 +157,12 @@ void HeadingComparisonView::rebuild() {
     residual_curves.push_back(std::move(curve));
   }
   const QString reference_name = QString::fromStdString(reference->label);
-  residuals_->set_curves(
-      std::move(residual_curves),
-      tr("Heading − %1 (°)").arg(prepared.against_truth ? tr("truth") : tr("smoother")), start_s,
-      end_s);
+  residuals_->set_curves(std::move(residual_curves), tr("Error (°)"), start_s, end_s);
   text += prepared.against_truth
-              ? tr("Residuals against the simulator's truth: a well-calibrated σ band holds about "
-                   "68% of its method's error.")
-              : tr("No truth for a real log: residuals are against the %1, the best estimate.")
+              ? tr("Residuals (error): heading − the simulator's truth; a well-calibrated σ "
+                   "band holds about 68% of its method's error.")
+              : tr("No truth for a real log: residuals (error) are heading − the %1, the best "
+                   "estimate.")
                     .arg(reference_name);
   text += tr(" Click a legend entry to hide or show a curve.");
   note_->setText(text);

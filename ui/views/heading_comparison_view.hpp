@@ -11,6 +11,7 @@ class QLabel;
 
 namespace divenav::ui {
 
+class ChartStack;
 class CurveChartView;
 class DiveDocument;
 class TimeCursor;
@@ -33,6 +34,7 @@ class HeadingComparisonView : public QWidget {
   QComboBox* band_box_;
   CurveChartView* headings_;
   CurveChartView* residuals_;
+  ChartStack* stack_;
 };
 
 }  // namespace divenav::ui

@@ -371,8 +371,9 @@ std::vector<QRectF> flow_legend(const std::vector<LegendEntry>& entries, const Q
   return out;
 }
 
-void paint_legend(QPainter& p, const QRectF& strip, const DiveData& data, const PlanStyle& style,
-                  std::vector<QRectF>& texts) {
+void paint_legend(QPainter& p, const PlanLayout& layout, const DiveData& data,
+                  const PlanStyle& style, std::vector<QRectF>& texts) {
+  const QRectF& strip = layout.legend;
   p.fillRect(strip, QColor(255, 255, 255));
   const std::vector<LegendEntry> entries = legend_entries(data, style);
   const QFont font = legend_font(p.font());
@@ -419,7 +420,11 @@ void paint_legend(QPainter& p, const QRectF& strip, const DiveData& data, const 
     texts.push_back(label);
   }
   p.setPen(QPen(kGrid, 1.0));
-  p.drawLine(strip.bottomLeft(), strip.bottomRight());
+  if (layout.legend_beside) {
+    p.drawLine(strip.topLeft(), strip.bottomLeft());
+  } else {
+    p.drawLine(strip.bottomLeft(), strip.bottomRight());
+  }
 }
 
 // Draws each pending label at the first free candidate (left out when none is free).
@@ -449,13 +454,32 @@ Eigen::Vector2d PlanFrame::to_world(const QPointF& px) const {
 
 PlanLayout plan_layout(const QRectF& rect, const DiveData& data, const PlanStyle& style,
                        const QFont& font) {
-  const std::vector<LegendEntry> entries = legend_entries(data, style);
-  const QRectF strip(rect.topLeft(), QSizeF(rect.width(), 1000.0));
-  const std::vector<QRectF> boxes = flow_legend(entries, legend_font(font), strip);
-  const double height = (data.track.size() == 0 && !style.plan) || boxes.empty()
-                            ? 0.0
-                            : boxes.back().bottom() - rect.top() + kLegendPadding_px;
   PlanLayout layout;
+  layout.map = rect;
+  const std::vector<LegendEntry> entries = legend_entries(data, style);
+  if ((data.track.size() == 0 && !style.plan) || entries.empty()) return layout;
+  const QFont legend = legend_font(font);
+  const QFontMetricsF metrics(legend);
+  double widest = 0.0;
+  for (const LegendEntry& e : entries) {
+    widest = std::max(widest, kLegendIcon_px + 4 + metrics.horizontalAdvance(e.label));
+  }
+  const double column = widest + 2 * kLegendPadding_px;
+  const double column_height =
+      static_cast<double>(entries.size()) * (metrics.height() + kLegendRowGap_px) +
+      2 * kLegendPadding_px;
+  // A wide, short panel (the right-hand dock of a 1280x800 window) keeps its height for the map:
+  // the legend goes beside it, one entry a row, when that leaves the map most of the width.
+  if (rect.width() >= 1.5 * rect.height() && column <= 0.35 * rect.width() &&
+      column_height <= rect.height()) {
+    layout.legend_beside = true;
+    layout.legend = QRectF(rect.right() - column, rect.top(), column, rect.height());
+    layout.map = QRectF(rect.left(), rect.top(), rect.width() - column, rect.height());
+    return layout;
+  }
+  const QRectF strip(rect.topLeft(), QSizeF(rect.width(), 1000.0));
+  const std::vector<QRectF> boxes = flow_legend(entries, legend, strip);
+  const double height = boxes.back().bottom() - rect.top() + kLegendPadding_px;
   layout.legend = QRectF(rect.topLeft(), QSizeF(rect.width(), height));
   layout.map = QRectF(rect.left(), rect.top() + height, rect.width(), rect.height() - height);
   return layout;
@@ -487,10 +511,11 @@ PlanFrame fit_plan_frame(const PlanExtent& extent, const QRectF& map) {
   frame.rect = map;
   if (map.width() < 2 || map.height() < 2) return frame;
   // The ellipses far from a fix can be much larger than the track: the fit is for the track, with
-  // room for its ellipses up to a quarter of its size (a zoom out shows the rest).
+  // room for its ellipses up to a tenth of its size on each side (a zoom out shows the rest), so
+  // that the track fills the panel one way or the other.
   const double track_span_m = (extent.high_en_m - extent.low_en_m).maxCoeff();
   const Eigen::Vector2d margin =
-      Eigen::Vector2d::Constant(std::min(extent.largest_ellipse_m, 0.25 * track_span_m));
+      Eigen::Vector2d::Constant(std::min(extent.largest_ellipse_m, 0.1 * track_span_m));
   const Eigen::Vector2d low = extent.low_en_m - margin;
   const Eigen::Vector2d high = extent.high_en_m + margin;
   const Eigen::Vector2d span = (high - low).cwiseMax(Eigen::Vector2d::Constant(1.0));
@@ -515,7 +540,7 @@ std::vector<QRectF> paint_plan(QPainter& p, const PlanLayout& layout, const Plan
     p.restore();
     return texts;
   }
-  paint_legend(p, layout.legend, data, style, texts);
+  paint_legend(p, layout, data, style, texts);
   p.setClipRect(f.rect);
   p.fillRect(f.rect, QColor(246, 250, 253));
   std::vector<PendingLabel> grid_labels;

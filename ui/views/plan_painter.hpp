@@ -42,6 +42,8 @@ struct PlanFrame {
 struct PlanLayout {
   QRectF legend;
   QRectF map;
+  bool legend_beside =
+      false;  // a column right of the map (a wide, short panel), else a strip above
 };
 [[nodiscard]] PlanLayout plan_layout(const QRectF& rect, const DiveData& data,
                                      const PlanStyle& style, const QFont& font);

@@ -1,11 +1,12 @@
 #include "views/signals_view.hpp"
 
+#include <QHBoxLayout>
 #include <QLabel>
-#include <QSplitter>
 #include <QVBoxLayout>
 
 #include "models/dive_document.hpp"
 #include "models/prepared_views.hpp"
+#include "views/chart_stack.hpp"
 #include "views/curve_chart_view.hpp"
 #include "window/step_trace.hpp"
 
@@ -25,16 +26,21 @@ SignalsView::SignalsView(DiveDocument* document, TimeCursor* cursor, QWidget* pa
   note_ = new QLabel(this);
   note_->setObjectName("signals_note");
   note_->setWordWrap(true);
-  layout->addWidget(note_);
-  auto* splitter = new QSplitter(Qt::Vertical, this);
-  axes_ = new CurveChartView(cursor, splitter);
+  stack_ = new ChartStack(this);
+  axes_ = new CurveChartView(cursor, stack_);
   axes_->setObjectName("accel_axes_chart");
-  filtered_ = new CurveChartView(cursor, splitter);
+  filtered_ = new CurveChartView(cursor, stack_);
   filtered_->setObjectName("accel_filtered_chart");
-  magnitude_ = new CurveChartView(cursor, splitter);
+  magnitude_ = new CurveChartView(cursor, stack_);
   magnitude_->setObjectName("accel_magnitude_chart");
-  for (CurveChartView* chart : {axes_, filtered_, magnitude_}) splitter->addWidget(chart);
-  layout->addWidget(splitter, 1);
+  stack_->add_chart(axes_, tr("Raw axes"));
+  stack_->add_chart(filtered_, tr("Band-passed axes"));
+  stack_->add_chart(magnitude_, tr("Magnitude"));
+  auto* top = new QHBoxLayout();
+  top->addWidget(note_, 1);
+  top->addWidget(stack_->chooser(), 0, Qt::AlignTop);
+  layout->insertLayout(0, top);
+  layout->addWidget(stack_, 1);
   link_time_spans(axes_, filtered_);
   link_time_spans(filtered_, magnitude_);
   connect(document_, &DiveDocument::changed, this, &SignalsView::on_document_changed);
@@ -57,13 +63,13 @@ void SignalsView::on_document_changed() {
     axes_->clear_curves(reason);
     filtered_->clear_curves(QString());
     magnitude_->clear_curves(QString());
-    filtered_->hide();
-    magnitude_->hide();
+    stack_->set_available(filtered_, false);
+    stack_->set_available(magnitude_, false);
     note_->clear();
     return;
   }
-  filtered_->show();
-  magnitude_->show();
+  stack_->set_available(filtered_, true);
+  stack_->set_available(magnitude_, true);
   const SensorLog& log = *data.log;
   const RawSignals& prepared = document_->views()->sensor;
   std::vector<Curve> raw;

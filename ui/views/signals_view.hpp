@@ -9,6 +9,7 @@ class QLabel;
 
 namespace divenav::ui {
 
+class ChartStack;
 class CurveChartView;
 class DiveDocument;
 class TimeCursor;
@@ -30,6 +31,7 @@ class SignalsView : public QWidget {
   CurveChartView* axes_;
   CurveChartView* filtered_;
   CurveChartView* magnitude_;
+  ChartStack* stack_;
 };
 
 }  // namespace divenav::ui

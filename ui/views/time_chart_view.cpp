@@ -2,6 +2,7 @@
 
 #include <QChart>
 #include <QLegend>
+#include <QLegendMarker>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QValueAxis>
@@ -41,7 +42,7 @@ TimeChartView::TimeChartView(TimeCursor* cursor, QWidget* parent)
     }
     viewport()->update();
   });
-  // Small enough that three stacked charts (the signals view) fit a 1280x800 window's dock.
+  // A chart alone in a short dock (ChartStack shows one at a time there) still fits.
   setMinimumHeight(90);
 }
 
@@ -70,11 +71,14 @@ void TimeChartView::change_visible_span(double from_s, double to_s, bool always)
 
 void TimeChartView::apply_time_axis() {
   const double span_min = (to_s_ - from_s_) / 60.0;
-  time_axis_->setLabelFormat(span_min < 3.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
-  // About one label per 90 pixels, whatever the width.
+  // About one label per 90 pixels, whatever the width; decimals as fine as the step (a step of
+  // half a minute printed without them reads "1 1 2 2").
   const double labels = std::clamp(chart()->plotArea().width() / 90.0, 2.0, 12.0);
-  set_value_axis(time_axis_, (from_s_ - start_s_) / 60.0, (to_s_ - start_s_) / 60.0,
-                 nice_step(span_min / labels));
+  const double step = nice_step(span_min / labels);
+  time_axis_->setLabelFormat(step < 0.1   ? QStringLiteral("%.2f")
+                             : step < 1.0 ? QStringLiteral("%.1f")
+                                          : QStringLiteral("%.0f"));
+  set_value_axis(time_axis_, (from_s_ - start_s_) / 60.0, (to_s_ - start_s_) / 60.0, step);
 }
 
 void TimeChartView::set_unavailable_message(const QString& message) {
@@ -84,6 +88,27 @@ void TimeChartView::set_unavailable_message(const QString& message) {
   for (QAbstractAxis* axis : chart()->axes()) axis->setVisible(shown);
   chart()->legend()->setVisible(shown);
   viewport()->update();
+}
+
+void TimeChartView::fit_legend() {
+  QLegend* legend = chart()->legend();
+  const QFontMetricsF metrics(legend->font());
+  // Qt Charts' entry: a square marker about half the line height, then the label, with a few
+  // pixels of margin around each.
+  constexpr double kEntryMargins_px = 20.0;
+  constexpr double kLegendMargins_px = 24.0;
+  double row_px = kLegendMargins_px;
+  for (const QLegendMarker* marker : legend->markers()) {
+    if (!marker->isVisible()) continue;
+    row_px += metrics.horizontalAdvance(marker->label()) + metrics.height() + kEntryMargins_px;
+  }
+  const Qt::Alignment wanted = row_px <= width() ? Qt::AlignTop : Qt::AlignRight;
+  if (legend->alignment() != wanted) legend->setAlignment(wanted);
+}
+
+void TimeChartView::resizeEvent(QResizeEvent* event) {
+  fit_legend();
+  QChartView::resizeEvent(event);
 }
 
 double TimeChartView::scene_x_of(double t_s) const {

@@ -32,6 +32,11 @@ class TimeChartView : public QChartView {
   void set_unavailable_message(const QString& message);
   [[nodiscard]] const QString& unavailable_message() const { return unavailable_; }
 
+  // The legend above the plot when its entries fit one row there, else in a column on the right
+  // (Qt Charts elides entries that do not fit, to "smoot..."). Called on resize; subclasses call
+  // it when their series change.
+  void fit_legend();
+
   // Scene x of a track time, and back.
   [[nodiscard]] double scene_x_of(double t_s) const;
   [[nodiscard]] double time_at_scene_x(double x) const;
@@ -55,6 +60,7 @@ class TimeChartView : public QChartView {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void move_cursor_to(const QPointF& view_position);

@@ -1,0 +1,176 @@
+// The Qt Charts views (depth profile, heading comparison, sensor signals) legible at the sizes
+// a user meets: each is rendered as a widget at the default view size, 1280x800 and 1600x1000,
+// and at the height its dock gets in a 1280x800 and a 1600x1000 window; then every text the
+// chart draws (axis labels and titles, legend entries, the chart's own captions) is collected
+// from the chart's scene and checked: none covers another, none runs out of its chart, none is
+// elided to "..." for want of room.
+#include <gtest/gtest.h>
+
+#include <QAbstractAxis>
+#include <QChart>
+#include <QGraphicsScene>
+#include <QGraphicsSimpleTextItem>
+#include <QGraphicsTextItem>
+#include <QTest>
+#include <QTextDocument>
+#include <functional>
+#include <memory>
+
+#include "models/dive_document.hpp"
+#include "models/dive_loader.hpp"
+#include "models/time_cursor.hpp"
+#include "support/window_fixture.hpp"
+#include "views/curve_chart_view.hpp"
+#include "views/depth_profile_view.hpp"
+#include "views/heading_comparison_view.hpp"
+#include "views/label_placer.hpp"
+#include "views/signals_view.hpp"
+
+namespace divenav::ui {
+namespace {
+
+// Widget sizes: a view on its own (640x400 is `divenav render`'s usual size, 1280x800 and
+// 1600x1000 a view undocked to the whole window) and the bottom dock of the default layout in a
+// 1280x800 and a 1600x1000 window (the dock takes about a third of the height).
+const QSize kSizes[] = {{640, 400}, {1280, 800}, {1600, 1000}, {1280, 250}, {1600, 320}};
+
+// The small simulated dive (600 s at 20 Hz, log and truth), processed as the window does: every
+// heading method, the truth and the filtered signals are there.
+std::shared_ptr<const DiveData> small_dive() {
+  static const auto data =
+      std::make_shared<const DiveData>(load_input(test::small_dive_log(), ProcessSettings{}));
+  return data;
+}
+
+// The small dive in a document, with the time cursor over it, as the window holds them.
+struct SmallDiveDocument {
+  DiveDocument document;
+  TimeCursor cursor;
+  SmallDiveDocument() {
+    document.set_data(small_dive());
+    cursor.set_range(document.track().t_s.front(), document.track().t_s.back());
+  }
+};
+
+struct TextBox {
+  QString text;
+  QRectF box;  // in the chart view's widget pixels
+};
+
+// The tight box of a text item, mapped to the view (rotated titles too).
+QRectF tight_box(const QGraphicsItem* item, const QChartView* view) {
+  QRectF local = item->boundingRect();
+  if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item)) {
+    const double margin = text->document()->documentMargin();
+    local.adjust(margin, margin, -margin, -margin);
+  }
+  const QPolygonF scene = item->mapToScene(local);
+  return view->mapFromScene(scene).boundingRect();
+}
+
+QString text_of(const QGraphicsItem* item) {
+  if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item)) return text->toPlainText();
+  if (const auto* simple = dynamic_cast<const QGraphicsSimpleTextItem*>(item))
+    return simple->text();
+  return {};
+}
+
+// Every shown text of a chart view (Qt Charts makes each one a text item in the scene).
+std::vector<TextBox> chart_texts(const QChartView* view) {
+  std::vector<TextBox> out;
+  for (const QGraphicsItem* item : view->scene()->items()) {
+    if (!item->isVisible() || item->effectiveOpacity() == 0.0) continue;
+    const QString text = text_of(item).trimmed();
+    if (text.isEmpty()) continue;
+    out.push_back({text, tight_box(item, view)});
+  }
+  return out;
+}
+
+std::string describe(const TextBox& t) {
+  return "'" + t.text.toStdString() + "' at " + std::to_string(int(t.box.x())) + "," +
+         std::to_string(int(t.box.y())) + " " + std::to_string(int(t.box.width())) + "x" +
+         std::to_string(int(t.box.height()));
+}
+
+// Renders `widget` at every size and checks the texts of each chart it shows.
+void check_every_size(QWidget& widget, const std::function<std::vector<QChartView*>()>& charts,
+                      const std::string& view_name, std::size_t fewest_texts) {
+  for (const QSize size : kSizes) {
+    widget.resize(size);
+    widget.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&widget));
+    QTest::qWait(60);  // the charts lay out after the resize
+    const std::string where =
+        view_name + " at " + std::to_string(size.width()) + "x" + std::to_string(size.height());
+    std::size_t charts_shown = 0;
+    for (QChartView* chart : charts()) {
+      if (!chart->isVisible()) continue;
+      ++charts_shown;
+      const std::string which = where + ", " + chart->objectName().toStdString();
+      const std::vector<TextBox> texts = chart_texts(chart);
+      EXPECT_GE(texts.size(), fewest_texts) << which;
+      const QRectF inside = QRectF(chart->rect()).adjusted(-0.5, -0.5, 0.5, 0.5);
+      for (std::size_t i = 0; i < texts.size(); ++i) {
+        EXPECT_FALSE(texts[i].text.contains("...") || texts[i].text.contains(QChar(0x2026)))
+            << which << ": elided " << describe(texts[i]);
+        EXPECT_TRUE(inside.contains(texts[i].box)) << which << ": clipped " << describe(texts[i]);
+        for (std::size_t j = i + 1; j < texts.size(); ++j) {
+          EXPECT_FALSE(texts[i].box.intersects(texts[j].box))
+              << which << ": " << describe(texts[i]) << " covers " << describe(texts[j]);
+        }
+      }
+    }
+    EXPECT_GE(charts_shown, 1u) << where;
+    if (testing::Test::HasFailure()) {
+      const QString png = QString(DIVENAV_TEST_OUTPUT) + "/chart_legibility_" +
+                          QString::fromStdString(view_name).replace(' ', '_') +
+                          QString("_%1x%2.png").arg(size.width()).arg(size.height());
+      widget.grab().save(png);
+      ADD_FAILURE() << "the view as checked: " << png.toStdString();
+      return;
+    }
+  }
+}
+
+TEST(ChartLegibility, TheDepthProfilesTextsNeitherOverlapNorAreClipped) {
+  SmallDiveDocument opened;
+  DiveDocument& document = opened.document;
+  TimeCursor& cursor = opened.cursor;
+  DepthProfileView view(&document, &cursor);
+  view.setObjectName("depth_chart");
+  // Axis titles, at least 3 tick labels on each of three axes, two legend entries.
+  check_every_size(
+      view, [&] { return std::vector<QChartView*>{&view}; }, "depth profile", 14);
+}
+
+TEST(ChartLegibility, TheHeadingComparisonsTextsNeitherOverlapNorAreClipped) {
+  SmallDiveDocument opened;
+  DiveDocument& document = opened.document;
+  TimeCursor& cursor = opened.cursor;
+  HeadingComparisonView view(&document, &cursor);
+  ASSERT_GT(view.heading_chart()->curve_count(), 4u);  // the methods and the truth
+  check_every_size(
+      view,
+      [&] {
+        return std::vector<QChartView*>{view.heading_chart(), view.residual_chart()};
+      },
+      "heading comparison", 10);
+}
+
+TEST(ChartLegibility, TheSignalsViewsTextsNeitherOverlapNorAreClipped) {
+  SmallDiveDocument opened;
+  DiveDocument& document = opened.document;
+  TimeCursor& cursor = opened.cursor;
+  SignalsView view(&document, &cursor);
+  check_every_size(
+      view,
+      [&] {
+        return std::vector<QChartView*>{view.axes_chart(), view.filtered_chart(),
+                                        view.magnitude_chart()};
+      },
+      "signals", 8);
+}
+
+}  // namespace
+}  // namespace divenav::ui
