@@ -10,6 +10,8 @@
 #   4. the same dive's track.csv (already processed).
 # Needs a Release build with the UI (build/) and an X server:
 #   xvfb-run -a -s "-screen 0 1600x1000x24" scripts/ui_load_figures.sh
+# DIVENAV_TRACE_STEPS=1 in the environment adds every step's duration and thread (stderr is not
+# filtered then: run the divenav line by hand).
 source "$(dirname "$0")/common.sh"
 OUT=${OUT:-build/ui_load_figures}
 SIZE=${SIZE:-1400x900}
@@ -22,7 +24,13 @@ shot() {  # label, then divenav's arguments
   local label=$1
   shift
   printf '%s: ' "$label"
+  local start end
+  start=$(date +%s.%N)
   XDG_CACHE_HOME="$cache" "$DIVENAV" "$@" --size "$SIZE" 2>&1 | grep -E "^wrote|^divenav" || true
+  end=$(date +%s.%N)
+  # From the launch (the executable's loading included) to its exit after the picture was saved,
+  # which includes a 300 ms pause for the views to settle.
+  printf '  launch to exit %.1f s\n' "$(echo "$end - $start" | bc -l)"
 }
 shot "demo, first start (empty cache)" --screenshot "$OUT/demo_first.png"
 shot "demo, cached" --screenshot "$OUT/demo_cached.png"

@@ -31,8 +31,10 @@ namespace {
 
 // Widget sizes: a view on its own (640x400 is `divenav render`'s usual size, 1280x800 and
 // 1600x1000 a view undocked to the whole window) and the bottom dock of the default layout in a
-// 1280x800 and a 1600x1000 window (the dock takes about a third of the height).
-const QSize kSizes[] = {{640, 400}, {1280, 800}, {1600, 1000}, {1280, 250}, {1600, 320}};
+// 1280x800 and a 1600x1000 window (a third of the height, less its title and tabs), and a
+// little more.
+const QSize kSizes[] = {{640, 400},  {1280, 800}, {1600, 1000},
+                        {1280, 210}, {1280, 250}, {1600, 290}, {1600, 320}};
 
 // The small simulated dive (600 s at 20 Hz, log and truth), processed as the window does: every
 // heading method, the truth and the filtered signals are there.

@@ -45,7 +45,8 @@ DepthProfileView::DepthProfileView(DiveDocument* document, TimeCursor* cursor, Q
   depth_axis_->setLabelFormat(QStringLiteral("%.0f"));
   chart()->addAxis(depth_axis_, Qt::AlignLeft);
   temperature_axis_ = new QValueAxis(this);
-  temperature_axis_->setTitleText(tr("Temperature (°C)"));
+  // Short: a docked chart is about as tall as "Temperature (°C)" is long (the legend says it).
+  temperature_axis_->setTitleText(tr("Temp. (°C)"));
   temperature_axis_->setLabelFormat(QStringLiteral("%.1f"));
   chart()->addAxis(temperature_axis_, Qt::AlignRight);
 
@@ -74,11 +75,16 @@ DepthProfileView::DepthProfileView(DiveDocument* document, TimeCursor* cursor, Q
   fast_ascent_legend_->attachAxis(depth_axis_);
 
   connect(this, &TimeChartView::visible_span_changed, this, &DepthProfileView::refill);
-  connect(chart(), &QChart::plotAreaChanged, this, [this](const QRectF& plot) {
-    if (std::fabs(plot.height() - scaled_height_px_) < 1.0) return;
-    scaled_height_px_ = plot.height();
-    scale_value_axes();
-  });
+  // After the layout that changed the plot, not inside it: new ticks change the labels' width
+  // and so the layout again, which Qt Charts does not expect from within its own.
+  connect(
+      chart(), &QChart::plotAreaChanged, this,
+      [this](const QRectF& plot) {
+        if (std::fabs(plot.height() - scaled_height_px_) < 1.0) return;
+        scaled_height_px_ = plot.height();
+        scale_value_axes();
+      },
+      Qt::QueuedConnection);
   connect(document_, &DiveDocument::changed, this, &DepthProfileView::on_document_changed);
   on_document_changed();
 }
