@@ -33,8 +33,8 @@ namespace {
 // 1600x1000 a view undocked to the whole window) and the bottom dock of the default layout in a
 // 1280x800 and a 1600x1000 window (a third of the height, less its title and tabs), and a
 // little more.
-const QSize kSizes[] = {{640, 400},  {1280, 800}, {1600, 1000},
-                        {1280, 210}, {1280, 250}, {1600, 290}, {1600, 320}};
+const QSize kSizes[] = {{640, 400},  {1280, 800}, {1600, 1000}, {1280, 210},
+                        {1280, 250}, {1600, 290}, {1600, 320}};
 
 // The small simulated dive (600 s at 20 Hz, log and truth), processed as the window does: every
 // heading method, the truth and the filtered signals are there.
@@ -102,7 +102,19 @@ void check_every_size(QWidget& widget, const std::function<std::vector<QChartVie
     widget.resize(size);
     widget.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&widget));
-    QTest::qWait(60);  // the charts lay out after the resize
+    // The charts lay out after the resize, and again after their ticks follow the new plot
+    // (queued): checked once two looks 50 ms apart find the same texts (at most 2 s).
+    std::vector<QString> last;
+    for (int look = 0; look < 40; ++look) {
+      QTest::qWait(50);
+      std::vector<QString> now;
+      for (QChartView* chart : charts()) {
+        for (const TextBox& t : chart_texts(chart))
+          now.push_back(t.text + QString(" %1,%2").arg(t.box.x()).arg(t.box.y()));
+      }
+      if (look > 0 && now == last) break;
+      last = std::move(now);
+    }
     const std::string where =
         view_name + " at " + std::to_string(size.width()) + "x" + std::to_string(size.height());
     std::size_t charts_shown = 0;

@@ -109,13 +109,13 @@ void SignalsView::on_document_changed() {
   }
   const double start_s = data.track.size() ? data.track.t_s.front() : log.t_s.front();
   const double end_s = data.track.size() ? data.track.t_s.back() : log.t_s.back();
-  axes_->set_curves(std::move(raw), tr("Raw accel. (m/s²)"), start_s, end_s);
+  axes_->set_curves(std::move(raw), tr("Raw (m/s²)"), start_s, end_s);
   if (band.empty()) {
     filtered_->clear_curves(
         tr("Band-passed signals are not available for this log: it has too few "
            "samples for the seed's 6.7 s filters."));
   } else {
-    filtered_->set_curves(std::move(band), tr("Band-passed (m/s²)"), start_s, end_s);
+    filtered_->set_curves(std::move(band), tr("0.5–4 Hz (m/s²)"), start_s, end_s);
   }
   magnitude_->set_curves(std::move(magnitudes), tr("|a| (m/s²)"), start_s, end_s);
   note_->setText(
