@@ -13,6 +13,7 @@
 #include "models/dive_document.hpp"
 #include "models/series_sampling.hpp"
 #include "models/text_format.hpp"
+#include "window/step_trace.hpp"
 
 namespace divenav::ui {
 
@@ -44,7 +45,8 @@ DepthProfileView::DepthProfileView(DiveDocument* document, TimeCursor* cursor, Q
   depth_axis_->setLabelFormat(QStringLiteral("%.0f"));
   chart()->addAxis(depth_axis_, Qt::AlignLeft);
   temperature_axis_ = new QValueAxis(this);
-  temperature_axis_->setTitleText(tr("Temperature (°C)"));
+  // Short: a docked chart is about as tall as "Temperature (°C)" is long (the legend says it).
+  temperature_axis_->setTitleText(tr("Temp. (°C)"));
   temperature_axis_->setLabelFormat(QStringLiteral("%.1f"));
   chart()->addAxis(temperature_axis_, Qt::AlignRight);
 
@@ -73,11 +75,22 @@ DepthProfileView::DepthProfileView(DiveDocument* document, TimeCursor* cursor, Q
   fast_ascent_legend_->attachAxis(depth_axis_);
 
   connect(this, &TimeChartView::visible_span_changed, this, &DepthProfileView::refill);
+  // After the layout that changed the plot, not inside it: new ticks change the labels' width
+  // and so the layout again, which Qt Charts does not expect from within its own.
+  connect(
+      chart(), &QChart::plotAreaChanged, this,
+      [this](const QRectF& plot) {
+        if (std::fabs(plot.height() - scaled_height_px_) < 1.0) return;
+        scaled_height_px_ = plot.height();
+        scale_value_axes();
+      },
+      Qt::QueuedConnection);
   connect(document_, &DiveDocument::changed, this, &DepthProfileView::on_document_changed);
   on_document_changed();
 }
 
 void DepthProfileView::on_document_changed() {
+  const StepTrace step("depth view takes the dive");
   const auto& data = *document_->data();
   const Track& track = data.track;
   const DepthBands& bands = document_->views()->depth;
@@ -92,18 +105,26 @@ void DepthProfileView::on_document_changed() {
   set_unavailable_message(bands.has_depth ? QString()
                                           : tr("Depth is not available for this log: it has no "
                                                "pressure or depth column."));
-  set_value_axis(depth_axis_, 0.0, bands.deepest_m * 1.08, nice_step(bands.deepest_m / 5.0));
   const bool has_temperature = bands.temperature_c.has_value();
   temperature_->setVisible(has_temperature);
   temperature_axis_->setVisible(has_temperature);
-  if (has_temperature) {
+  scale_value_axes();
+  set_time_span(track.t_s.front(), track.t_s.back());
+}
+
+void DepthProfileView::scale_value_axes() {
+  const DepthBands& bands = document_->views()->depth;
+  if (document_->track().size() < 2) return;
+  // About one label per 40 pixels of plot height (a docked chart is short).
+  const double labels = std::clamp(chart()->plotArea().height() / 40.0, 2.0, 6.0);
+  set_value_axis(depth_axis_, 0.0, bands.deepest_m * 1.08, nice_step(bands.deepest_m / labels));
+  if (bands.temperature_c) {
     const auto [coldest, warmest] = *bands.temperature_c;
-    const double step = nice_step((warmest - coldest + 1.0) / 5.0);
+    const double step = nice_step((warmest - coldest + 1.0) / labels);
     set_value_axis(temperature_axis_, std::floor((coldest - 0.5) / step) * step,
                    std::ceil((warmest + 0.5) / step) * step, step);
     temperature_axis_->setLabelFormat(step < 1.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
   }
-  set_time_span(track.t_s.front(), track.t_s.back());
 }
 
 void DepthProfileView::refill(double from_s, double to_s) {
