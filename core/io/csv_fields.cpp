@@ -1,5 +1,6 @@
 #include "io/csv_fields.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -15,6 +16,13 @@ bool LineCursor::next(std::string_view& line) {
   position_ = stop + 1;
   ++line_number_;
   return true;
+}
+
+std::size_t LineCursor::remaining_lines() const {
+  if (position_ >= text_.size()) return 0;
+  const std::string_view rest = text_.substr(position_);
+  const auto newlines = static_cast<std::size_t>(std::count(rest.begin(), rest.end(), '\n'));
+  return newlines + (rest.back() == '\n' ? 0 : 1);
 }
 
 std::string_view trim_blanks(std::string_view text) {

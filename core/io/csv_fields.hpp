@@ -25,6 +25,8 @@ class LineCursor {
   [[nodiscard]] std::size_t remaining_bytes() const {
     return position_ < text_.size() ? text_.size() - position_ : 0;
   }
+  // Lines left after the one returned last (an upper bound on the data rows still to come).
+  [[nodiscard]] std::size_t remaining_lines() const;
 
  private:
   std::string_view text_;

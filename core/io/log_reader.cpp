@@ -40,7 +40,7 @@ class LogParser {
   void read_fix(std::string_view value, std::size_t value_column);
   void read_header(std::string_view line);
   void require_columns(std::string_view line) const;
-  void reserve_rows(std::size_t first_row_bytes);
+  void reserve_rows();
   void read_row(std::string_view line);
   void store_triple(std::vector<Eigen::Vector3d>& target, const std::array<double, 3>& value,
                     const std::array<std::size_t, 3>& columns, Channel channel);
@@ -150,9 +150,11 @@ void LogParser::require_columns(std::string_view line) const {
   }
 }
 
-// Rows are about as long as the first one; reserving avoids regrowing eight vectors.
-void LogParser::reserve_rows(std::size_t first_row_bytes) {
-  const std::size_t rows = cursor_.remaining_bytes() * 11 / 10 / std::max<std::size_t>(first_row_bytes, 8) + 16;
+// One count of the lines left (a fast pass over the text) reserves the columns exactly: an
+// estimate from the first row's length regrew them when later rows were longer, or
+// over-reserved them when shorter (multi-rate logs leave cells empty).
+void LogParser::reserve_rows() {
+  const std::size_t rows = cursor_.remaining_lines() + 1;  // this row and the ones after it
   log_.t_s.reserve(rows);
   log_.accel_mps2.reserve(rows);
   log_.gyro_radps.reserve(rows);
@@ -219,7 +221,7 @@ void LogParser::store_triple(std::vector<Eigen::Vector3d>& target,
 }
 
 void LogParser::read_row(std::string_view line) {
-  if (log_.t_s.empty()) reserve_rows(line.size() + 1);
+  if (log_.t_s.empty()) reserve_rows();
   split_csv_line(line, fields_);
   if (fields_.size() != header_.size()) {
     const std::size_t column = line.size() + 1;

@@ -66,7 +66,7 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   r.calibration = calibrate_for_navigation(log);
   note_calibration(r.calibration, r.summary);
   report(progress, cancel, 0.1, "reading rows");
-  const SampleGrid grid = make_sample_grid(log, r.calibration.calibration);
+  SampleGrid grid = make_sample_grid(log, r.calibration.calibration);
   r.site = locate_site(log, settings.extra_fixes, settings.declination_deg);
   take_notes(r.site.notes, r.summary);
   r.summary.declination_deg = r.site.declination.declination_deg;
@@ -96,6 +96,7 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   take_notes(r.position.notes, r.summary);
   summarise_position(r.position, r.summary);
   report(progress, cancel, 0.95, "summary");
+  // The track takes the per-row series out of the grid and the stage results (one owner).
   r.track = assemble_track(grid, r.site, r.depth, r.attitude, r.modes, r.position);
   summarise_track(r.track, r.summary);
   report(progress, cancel, 1.0, "done");

@@ -29,15 +29,19 @@
 
 namespace divenav {
 
+// The per-row series have one owner, `track`: assemble_track moves them out of the stage results
+// (pipeline/track_assembly.hpp lists which), so the stage results below hold what is not per row
+// — σ, states, diagnostics, kick cycles, the mode features at their frame rate.
 struct ProcessResult {
-  Track track;  // one row per grid row
+  Track track;  // one row per grid row: time, position, depth, orientation, heading and its σ,
+                // mode, east/north covariance, speed, temperature
   DiveSummary summary;
   NavigationCalibration calibration;  // what was applied to the grid
   Site site;
-  DepthEstimate depth;           // with its σ
-  AttitudeStageResult attitude;  // per row: orientation, heading, heading σ
-  ModeDetection modes;           // per row modes, kick cycles, the features they were found on
-  PositionStageResult position;  // the platform's dead-reckoning states
+  DepthEstimate depth;           // its σ and notes (the depth itself: track.depth_m)
+  AttitudeStageResult attitude;  // compass σ, noise, bias, rest, per-row aiding flags
+  ModeDetection modes;           // kick cycles, the features and per-frame modes
+  PositionStageResult position;  // the platform's dead-reckoning states (the foot's whole track)
   // Every attitude method's heading, when ProcessSettings::compare_headings (=
   // attitude.comparison).
   std::shared_ptr<const HeadingComparison> headings;

@@ -2,26 +2,42 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "math/rotation.hpp"
 
 namespace divenav {
 namespace {
 
-void take_diver(const DeadReckoningResult& dr, Track& track) {
+// Moves `from` into `to` and leaves `from` empty with its memory released.
+template <typename T>
+void move_series(std::vector<T>& from, std::vector<T>& to) {
+  to = std::move(from);
+  std::vector<T>().swap(from);
+}
+
+// Moved before Track::resize fills the columns no stage gave, so that no column is allocated
+// twice.
+void move_position_series(PositionStageResult& position, Track& track) {
+  if (position.diver) {
+    move_series(position.diver->cov_en_m2, track.cov_en_m2);
+    move_series(position.diver->speed_mps, track.speed_mps);
+  }
+  if (position.vehicle) move_series(position.vehicle->position_m, track.position_enu_m);
+}
+
+void take_diver(DeadReckoningResult& dr, Track& track) {
   for (std::size_t i = 0; i < track.size(); ++i) {
     const double up = std::isnan(track.depth_m[i]) ? 0.0 : -track.depth_m[i];
     track.position_enu_m[i] = {dr.position_en_m[i].x(), dr.position_en_m[i].y(), up};
-    track.cov_en_m2[i] = dr.cov_en_m2[i];
-    track.speed_mps[i] = dr.speed_mps[i];
   }
+  std::vector<Eigen::Vector2d>().swap(dr.position_en_m);  // the track's 3-D position has it
 }
 
 void take_vehicle(const StrapdownTrack& strapdown, Track& track) {
   for (std::size_t i = 0; i < track.size(); ++i) {
-    track.position_enu_m[i] = strapdown.position_m[i];
     track.speed_mps[i] = strapdown.velocity_mps[i].head<2>().norm();
-    if (std::isnan(track.depth_m[i])) track.depth_m[i] = -strapdown.position_m[i].z();
+    if (std::isnan(track.depth_m[i])) track.depth_m[i] = -track.position_enu_m[i].z();
   }
 }
 
@@ -41,20 +57,23 @@ void take_foot(const FootTrack& foot, Track& track) {
 
 }  // namespace
 
-Track assemble_track(const SampleGrid& grid, const Site& site, const DepthEstimate& depth,
-                     const AttitudeStageResult& attitude, const ModeDetection& modes,
-                     const PositionStageResult& position) {
-  const SensorLog& rows = grid.samples;
+Track assemble_track(SampleGrid& grid, const Site& site, DepthEstimate& depth,
+                     AttitudeStageResult& attitude, ModeDetection& modes,
+                     PositionStageResult& position) {
+  SensorLog& rows = grid.samples;
+  const std::size_t row_count = rows.size();
   Track track;
-  track.resize(rows.size());
-  track.t_s = rows.t_s;
-  if (rows.has_temperature()) track.temp_c = rows.temp_c;
+  move_series(rows.t_s, track.t_s);
+  if (rows.has_temperature()) move_series(rows.temp_c, track.temp_c);
   if (site.georeference) track.origin = site.georeference->origin();
-  if (!depth.depth_m.empty()) track.depth_m = depth.depth_m;
-  track.device_to_enu = attitude.estimate.device_to_enu;
-  track.heading_deg = attitude.estimate.heading_deg;
-  track.heading_sigma_deg = attitude.estimate.heading_sigma_deg;
-  track.mode = modes.mode_per_row;
+  if (!depth.depth_m.empty()) move_series(depth.depth_m, track.depth_m);
+  AttitudeEstimate& estimate = attitude.estimate;
+  move_series(estimate.device_to_enu, track.device_to_enu);
+  move_series(estimate.heading_deg, track.heading_deg);
+  move_series(estimate.heading_sigma_deg, track.heading_sigma_deg);
+  move_series(modes.mode_per_row, track.mode);
+  move_position_series(position, track);
+  track.resize(row_count);  // the columns no stage gave: NaN, zero or unknown
   if (position.diver) take_diver(*position.diver, track);
   if (position.vehicle) take_vehicle(*position.vehicle, track);
   if (position.foot) take_foot(*position.foot, track);

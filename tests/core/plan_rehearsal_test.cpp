@@ -37,11 +37,11 @@ TEST(PlanRehearsal, TheSquarePlansSlowKicksAreCountedAndTheReconstructionFollows
   ASSERT_NEAR(plan.route->swim_mps / outcome.stride_m, 0.444, 0.001);  // the cadence, Hz
   const Rehearsal r = rehearse_plan(plan, outcome, {});
   const Simulation& sim = r.simulation;
-  const ModeDetection& modes = r.reconstruction.modes;
+  const ModeDetection& modes = r.reconstruction.modes;  // its kick cycles; per-row modes: the track
   const long truth_kicks = sim.truth.states.back().kick_count - sim.truth.states.front().kick_count;
   const ModeScore score =
-      score_modes(truth_modes_at(sim, r.reconstruction.track.t_s), modes.mode_per_row, truth_kicks,
-                  static_cast<long>(modes.kicks.size()));
+      score_modes(truth_modes_at(sim, r.reconstruction.track.t_s), r.reconstruction.track.mode,
+                  truth_kicks, static_cast<long>(modes.kicks.size()));
   // The legs are kicked at the planned cadence for their planned time, nothing else is.
   double planned_kicks = 0.0;
   for (const LegSolution& leg : outcome.legs) planned_kicks += leg.time_s * 0.4 / 0.9;
