@@ -5,10 +5,11 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "geo/earth_model.hpp"
+
 namespace divenav {
 namespace {
 
-constexpr double kStandardGravity_mps2 = 9.80665;  // definition of the unit "g"
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 struct UnitFactor {

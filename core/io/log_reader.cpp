@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "geo/earth_model.hpp"
 #include "io/csv_fields.hpp"
 #include "io/file_text.hpp"
 #include "io/input_error.hpp"
@@ -306,7 +307,7 @@ void LogParser::check_units() const {
   if (accel > 40.0 && accel < 200.0) {
     throw InputError(log_.source, header_line_, 0,
                      "accelerometer magnitude has median " + std::to_string(accel) +
-                         " m/s² (about " + std::to_string(accel / 9.80665) +
+                         " m/s² (about " + std::to_string(accel / kStandardGravity_mps2) +
                          " g): the unit label is probably wrong");
   }
   if (!log_.pressure_hpa.empty()) {

@@ -14,14 +14,14 @@ namespace divenav {
 struct DepthSettings {
   Water water = Water::sea;
   std::optional<double> surface_pressure_hpa;  // measured at the surface; default: from the log
-  double surface_window_s = 10.0;  // first seconds of the log taken as "at the surface"
-  double gravity_mps2 = 9.80665;   // set from the site by the caller
+  double surface_window_s = 10.0;              // first seconds of the log taken as "at the surface"
+  double gravity_mps2 = kStandardGravity_mps2;  // set from the site by the caller
 };
 
 struct DepthEstimate {
   std::vector<double> depth_m;  // NaN where no pressure; empty when the log has neither column
   double surface_pressure_hpa = 0.0;
-  double depth_sigma_m = 0.0;   // 1σ from the surface-pressure estimate and sensor noise
+  double depth_sigma_m = 0.0;      // 1σ from the surface-pressure estimate and sensor noise
   bool from_depth_column = false;  // the log's own depth column, taken as it is (σ unknown: 0)
   std::vector<std::string> warnings;
   std::vector<std::string> not_estimated;

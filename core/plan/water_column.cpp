@@ -1,9 +1,10 @@
 #include "plan/water_column.hpp"
 
+#include "geo/earth_model.hpp"
+
 namespace divenav {
 
 double WaterColumn::bar_per_m() const {
-  constexpr double kStandardGravity_mps2 = 9.80665;
   return density_kg_l * 1000.0 * kStandardGravity_mps2 * 1e-5;
 }
 
