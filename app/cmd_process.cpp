@@ -20,6 +20,7 @@
 #include "option_helpers.hpp"
 #include "pipeline/process.hpp"
 #include "plan/diver_profile.hpp"
+#include "step_times.hpp"
 #include "track/heading_comparison_io.hpp"
 #include "track/track_io.hpp"
 
@@ -44,6 +45,7 @@ struct ProcessOptions {
   bool headings = false;
   bool no_smoother = false;
   bool quiet = false;
+  bool timings = false;
 };
 
 void declare(CLI::App& app, ProcessOptions& o) {
@@ -96,6 +98,8 @@ void declare(CLI::App& app, ProcessOptions& o) {
                "also write headings.csv (every method's heading and sigma)");
   app.add_flag("--no-smoother", o.no_smoother, "forward filter only (no backward smoothing pass)");
   app.add_flag("--quiet", o.quiet, "print nothing on success");
+  app.add_flag("--timings", o.timings,
+               "print the wall time of each step (reading, every stage, writing) on stderr");
 }
 
 SurfaceFix parse_fix(const std::string& text) {
@@ -258,13 +262,26 @@ int run_process(const ProcessOptions& o) {
   const std::filesystem::path out =
       o.out ? std::filesystem::path(*o.out) : default_out_folder(log_path);
   const ProcessSettings settings = settings_from(o);
+  StepTimes times;
+  times.begin("reading the log");
   const MergedLog merged = merge_inputs(o);
-  const ProcessResult result = process_log(merged.log, settings);
+  // Each progress report names the stage that starts; "done" ends the last one.
+  const ProcessResult result =
+      process_log(merged.log, settings, [&](double, const std::string& stage) {
+        if (stage == "done") {
+          times.end();
+        } else {
+          times.begin(stage);
+        }
+      });
+  times.begin("writing the outputs");
   std::filesystem::create_directories(out.empty() ? "." : out);
   write_track_csv(out / "track.csv", result.track);
   write_file_text(out / "summary.json", with_sources(summary_json(result.summary), merged.sources));
   if (result.headings) write_heading_comparison_csv(out / "headings.csv", *result.headings);
   write_device_routes(out, merged.device_routes);
+  times.end();
+  if (o.timings) times.print(std::cerr);
   if (!o.quiet) {
     std::cout << "processed " << log_path.string() << ": " << result.track.size() << " rows, "
               << fmt::format("{:.1f} s, {:.1f} m, max depth ", result.summary.duration_s,

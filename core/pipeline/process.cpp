@@ -1,5 +1,7 @@
 #include "pipeline/process.hpp"
 
+#include <future>
+
 #include "pipeline/modes_stage.hpp"
 #include "pipeline/sample_grid.hpp"
 #include "pipeline/track_assembly.hpp"
@@ -82,13 +84,17 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   if (!r.depth.depth_m.empty() && !r.depth.from_depth_column) {
     r.summary.depth_sigma_m = r.depth.depth_sigma_m;
   }
-  report(progress, cancel, 0.2, "attitude");
+  report(progress, cancel, 0.2, "attitude and motion modes");
+  // The modes read only the grid, so they run on the second core beside the attitude (0.2 s of
+  // a 2-hour dive's 0.6 s for the two); notes are taken in the same order as before.
+  StageNotes mode_notes;
+  auto modes = std::async(std::launch::async, [&grid, &settings, &mode_notes] {
+    return detect_grid_modes(grid, settings.platform, mode_notes);
+  });
   r.attitude = estimate_grid_attitude(grid, r.calibration, settings, r.site.declination);
+  r.modes = modes.get();
   take_notes(r.attitude.notes, r.summary);
   r.headings = r.attitude.comparison;
-  report(progress, cancel, 0.5, "motion modes");
-  StageNotes mode_notes;
-  r.modes = detect_grid_modes(grid, settings.platform, mode_notes);
   take_notes(mode_notes, r.summary);
   r.summary.kicks = r.modes.kicks.size();
   report(progress, cancel, 0.6, "position");

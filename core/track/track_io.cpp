@@ -1,6 +1,8 @@
 #include "track/track_io.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <future>
 
 #include "io/csv_table.hpp"
 #include "io/file_text.hpp"
@@ -86,14 +88,26 @@ void write_track_csv(const std::filesystem::path& path, const Track& track) {
     std::optional<Georeference> georeference;
     sink(track_csv_header(track, georeference));
     constexpr std::size_t kRowsPerPiece = 8192;  // about 1.5 MB
-    std::string piece;
-    piece.reserve(kRowsPerPiece * kBytesPerRow);
-    for (std::size_t i = 0; i < track.size(); ++i) {
-      append_row(piece, track, i, georeference);
-      if ((i + 1) % kRowsPerPiece == 0 || i + 1 == track.size()) {
-        sink(piece);
-        piece.clear();
-      }
+    const auto format_piece = [&track, &georeference](std::size_t first, std::string& piece) {
+      piece.clear();
+      const std::size_t last = std::min(first + kRowsPerPiece, track.size());
+      for (std::size_t i = first; i < last; ++i) append_row(piece, track, i, georeference);
+    };
+    // Formatting the numbers is most of the writing (0.8 s of a 2-hour dive's 2.5 s `process`),
+    // so the second core formats the next piece while this one formats and writes the current:
+    // two pieces in memory, the bytes in the same order.
+    std::string current;
+    std::string next;
+    current.reserve(kRowsPerPiece * kBytesPerRow);
+    next.reserve(kRowsPerPiece * kBytesPerRow);
+    for (std::size_t first = 0; first < track.size(); first += 2 * kRowsPerPiece) {
+      auto later = std::async(std::launch::async, [&format_piece, &next, first] {
+        format_piece(first + kRowsPerPiece, next);
+      });
+      format_piece(first, current);
+      sink(current);
+      later.get();
+      if (!next.empty()) sink(next);
     }
   });
 }
@@ -104,7 +118,8 @@ std::optional<LatLon> parse_origin(const CsvTable& table) {
   const auto found = table.metadata().find("origin");
   if (found == table.metadata().end()) return std::nullopt;
   LatLon origin;
-  if (std::sscanf(found->second.c_str(), "lat=%lf lon=%lf", &origin.lat_deg, &origin.lon_deg) != 2) {
+  if (std::sscanf(found->second.c_str(), "lat=%lf lon=%lf", &origin.lat_deg, &origin.lon_deg) !=
+      2) {
     throw InputError(table.source(), 0, 0, "bad '# origin:' line: '" + found->second + "'");
   }
   return origin;
@@ -113,9 +128,9 @@ std::optional<LatLon> parse_origin(const CsvTable& table) {
 }  // namespace
 
 Track parse_track_csv(std::string_view text, const std::string& source_name) {
-  const CsvTable table = parse_csv_table(
-      text, source_name, {"mode"},
-      {"t", "east_m", "north_m", "up_m", "qw", "qx", "qy", "qz", "mode", "cov_ee", "cov_en", "cov_nn"});
+  const CsvTable table = parse_csv_table(text, source_name, {"mode"},
+                                         {"t", "east_m", "north_m", "up_m", "qw", "qx", "qy", "qz",
+                                          "mode", "cov_ee", "cov_en", "cov_nn"});
   Track track;
   track.resize(table.rows());
   const auto& t = table.numbers("t");
@@ -140,8 +155,9 @@ Track parse_track_csv(std::string_view text, const std::string& source_name) {
     track.cov_en_m2[i] << cee[i], cen[i], cen[i], cnn[i];
     const auto mode = motion_mode_from_string(modes[i]);
     if (!mode) {
-      throw InputError(source_name, table.line_of_row(i), 0,
-                       "unknown motion mode '" + modes[i] + "' (expected rest, kick, glide, unknown)");
+      throw InputError(
+          source_name, table.line_of_row(i), 0,
+          "unknown motion mode '" + modes[i] + "' (expected rest, kick, glide, unknown)");
     }
     track.mode[i] = *mode;
   }

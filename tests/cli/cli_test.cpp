@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,47 @@ TEST(Cli, ProcessWithoutOutWritesIntoTheCurrentFolderNotNextToTheLog) {
   EXPECT_GT(read_track_csv(work / "log.divenav" / "track.csv").size(), 1000u);
   EXPECT_TRUE(std::filesystem::exists(work / "log.divenav" / "summary.json"));
   EXPECT_NE(output.find("log.divenav/track.csv"), std::string::npos) << output;
+}
+
+// --timings lists every step with its wall time and a total that is their sum.
+TEST(Cli, ProcessTimingsListEveryStepAndTheirSum) {
+  const auto dir = test::scratch_dir("cli_timings");
+  std::string output;
+  ASSERT_EQ(
+      test::run_divenav(
+          "simulate --scenario straight --duration 60 --rate 20 --seed 2 --out " + dir.string(),
+          &output),
+      0)
+      << output;
+  ASSERT_EQ(test::run_divenav("process " + (dir / "log.csv").string() + " --out " + dir.string() +
+                                  " --quiet --timings",
+                              &output),
+            0)
+      << output;
+  double sum_s = 0.0;
+  double total_s = -1.0;
+  std::istringstream lines(output);
+  std::vector<std::string> steps;
+  for (std::string line; std::getline(lines, line);) {
+    const auto number_at = line.find_last_of(' ', line.size() - 3);
+    ASSERT_NE(number_at, std::string::npos) << line;
+    ASSERT_EQ(line.substr(line.size() - 2), " s") << line;
+    const double wall_s = std::stod(line.substr(number_at + 1));
+    std::string name = line.substr(0, line.find_last_not_of(' ', number_at) + 1);
+    name.erase(0, name.find_first_not_of(' '));
+    EXPECT_GE(wall_s, 0.0) << line;
+    if (name == "total") {
+      total_s = wall_s;
+    } else {
+      sum_s += wall_s;
+      steps.push_back(name);
+    }
+  }
+  const std::vector<std::string> expected = {
+      "reading the log",           "calibration", "reading rows", "depth",
+      "attitude and motion modes", "position",    "summary",      "writing the outputs"};
+  EXPECT_EQ(steps, expected) << output;
+  EXPECT_NEAR(total_s, sum_s, 0.001 * static_cast<double>(steps.size())) << output;
 }
 
 TEST(Cli, BadLogNamesFileLineAndColumn) {
