@@ -6,8 +6,10 @@
 #     1–16 and, for the modes, 1–100), grades phone and mems-good, with and without current;
 #   - motion-mode sample accuracy: `divenav modes-benchmark` on seeds 301–306 (held out), families
 #     standard and kick-glide, phone grade;
-#   - BROAD orientation: the smoother on the six trials in ../shared (NOT held out: the only real
-#     trials with truth the project has; the independent figure is on 16 others);
+#   - BROAD orientation: the smoother on the six trials in ../shared, leave one trial out
+#     (scripts/broad_leave_one_out.sh: each trial scored with the settings chosen on the other
+#     five; the only real trials with truth the project has; the independent figure is on 16
+#     others);
 #   - foot loops: `divenav process --platform foot` on the two x-io gait walks (closure % of path);
 #   - whole `process` of the 2-hour 100 Hz dive: wall time and peak memory (/usr/bin/time).
 # Each row names its command; the details are in benchmarks-field.md, benchmarks.md and
@@ -40,15 +42,8 @@ done
 
 broad_done=0
 if shared_present "$SHARED/broad" "BROAD row left out"; then
-  echo "issue15_table.sh: BROAD" >&2
-  : >"$WORK/broad.csv"
-  header=""
-  for log in "$SHARED"/broad/[0-9][0-9]_*.csv.gz; do
-    case "$log" in *.truth.csv.gz) continue ;; esac
-    "$DIVENAV" evaluate-attitude "$log" "${log%.csv.gz}.truth.csv.gz" --method smoother \
-      --format csv $header >>"$WORK/broad.csv"
-    header="--no-header"
-  done
+  echo "issue15_table.sh: BROAD, leave one trial out" >&2
+  OUT="$WORK/broad_loto" scripts/broad_leave_one_out.sh >"$WORK/broad_loto.md"
   broad_done=1
 fi
 foot_done=0
@@ -109,16 +104,18 @@ table.append((f'field conditions ({n} dives): RMS error / coverage / heading RMS
               f'**{rms:.2f} %** (worst {worst:.2f}) / **{c_lo:.2f}–{c_hi:.2f}** / **{h_mean:.1f}°**',
               '≤ 2.5 % / 0.85–0.99 / ≤ 3°', cmd_field))
 if broad_done == '1':
-    rows = list(csv.DictReader(open(f'{work}/broad.csv')))
-    key = next(k for k in rows[0] if k.startswith('total'))
-    trial = next(k for k in rows[0] if k in ('trial', 'log', 'file'))
-    und = [float(r[key]) for r in rows if 'undisturbed' in r[trial]]
-    dis = [float(r[key]) for r in rows if '_disturbed' in r[trial]]
-    table.append(('BROAD orientation, total RMSE, smoother (the six trials in ../shared: NOT held '
-                  'out)', '1.93° on 16 other trials (undisturbed 1.38, disturbed 2.47)',
-                  f'**{sum(und) / len(und):.2f}°** undisturbed ({len(und)}), '
-                  f'**{sum(dis) / len(dis):.2f}°** disturbed ({len(dis)})', '≤ 1.5°',
-                  f'{divenav} evaluate-attitude TRIAL.csv.gz TRIAL.truth.csv.gz --method smoother'))
+    rows = list(csv.DictReader(open(f'{work}/broad_loto/held_out.csv')))
+    def group_mean(key, undisturbed):
+        values = [float(r[key]) for r in rows if ('undisturbed' in r['trial']) == undisturbed]
+        return sum(values) / len(values), len(values)
+    (und, n_und), (dis, n_dis) = group_mean('held_out_deg', True), group_mean('held_out_deg', False)
+    (und_d, _), (dis_d, _) = group_mean('defaults_deg', True), group_mean('defaults_deg', False)
+    table.append(('BROAD orientation, total RMSE, smoother, the six trials in ../shared, each with '
+                  'the settings chosen on the other five (leave one trial out)',
+                  '1.93° on 16 other trials (undisturbed 1.38, disturbed 2.47)',
+                  f'**{und:.2f}°** undisturbed ({n_und}), **{dis:.2f}°** disturbed ({n_dis}); '
+                  f'defaults {und_d:.2f}° / {dis_d:.2f}°', '≤ 1.5°',
+                  'scripts/broad_leave_one_out.sh'))
 if foot_done == '1':
     closure = {}
     for walk in ('short', 'long'):
