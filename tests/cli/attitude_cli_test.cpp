@@ -2,6 +2,7 @@
 // (scripts/attitude_figures.sh) reads, with and without the calibration `process` applies.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -54,6 +55,32 @@ TEST(AttitudeCommands, EvaluateAttitudeScoresASimulatedDiveAfterCalibration) {
   // The drawn hard iron turns the raw compass by degrees; the figure-eight fit removes it.
   EXPECT_GT(heading_rmse_deg(raw), 2.0) << raw;
   EXPECT_LT(heading_rmse_deg(calibrated), 1.0) << calibrated;
+}
+
+// --ekf changes one setting of the filter the smoother runs (what
+// scripts/broad_leave_one_out.sh varies); a name that is no setting is a usage error naming them.
+TEST(AttitudeCommands, EkfSettingsReachTheSmoother) {
+  const auto dir = test::scratch_dir("cli_attitude_ekf_settings");
+  std::string output;
+  ASSERT_EQ(test::run_divenav("simulate --scenario straight --seed 3 --grade phone --duration 120 "
+                              "--rate 50 --out '" +
+                                  dir.string() + "'",
+                              &output),
+            0)
+      << output;
+  const std::string files = "evaluate-attitude '" + (dir / "log.csv").string() + "' '" +
+                            (dir / "truth.csv").string() + "' --method smoother --format csv";
+  std::string defaults;
+  std::string trusting;
+  ASSERT_EQ(test::run_divenav(files, &defaults), 0) << defaults;
+  ASSERT_EQ(test::run_divenav(files + " --ekf mag_heading_sigma_deg=0.05", &trusting), 0)
+      << trusting;
+  EXPECT_GT(std::abs(heading_rmse_deg(defaults) - heading_rmse_deg(trusting)), 0.01)
+      << defaults << trusting;
+  EXPECT_EQ(test::run_divenav(files + " --ekf mag_sigma=1", &output), 2);
+  EXPECT_NE(output.find("mag_heading_sigma_deg"), std::string::npos) << output;
+  EXPECT_EQ(test::run_divenav(files + " --ekf accel_motion_mps2=fast", &output), 2);
+  EXPECT_NE(output.find("'fast' is not a number"), std::string::npos) << output;
 }
 
 }  // namespace
