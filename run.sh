@@ -87,8 +87,11 @@ sanitize() {
   # The window's tests without strict_string_checks: that check reads the whole source of every
   # strndup(s, n), and libxkbcommon-x11 (called by Qt's xcb plugin before any DiveNav code runs)
   # hands strndup a buffer of exactly n bytes with no NUL after it, which is legal C. With the
-  # check on, all of them abort in QXcbConnection; every other check stays on.
-  ASAN_OPTIONS=${ASAN_OPTIONS//strict_string_checks=1:/} xvfb-run -a -s "-screen 0 1280x1024x24" \
+  # check on, all of them abort in QXcbConnection; every other check stays on. System libraries'
+  # allocations kept until exit are suppressed by name in tests/sanitizers/lsan_ui.supp.
+  ASAN_OPTIONS=${ASAN_OPTIONS//strict_string_checks=1:/} \
+    LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizers/lsan_ui.supp" \
+    xvfb-run -a -s "-screen 0 1280x1024x24" \
     ctest --test-dir "$dir" --output-on-failure -j 2 -L ui || status=1
   return $status
 }
