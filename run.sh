@@ -89,8 +89,12 @@ sanitize() {
   # hands strndup a buffer of exactly n bytes with no NUL after it, which is legal C. With the
   # check on, all of them abort in QXcbConnection; every other check stays on. System libraries'
   # allocations kept until exit are suppressed by name in tests/sanitizers/lsan_ui.supp.
-  ASAN_OPTIONS=${ASAN_OPTIONS//strict_string_checks=1:/} \
-    LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizers/lsan_ui.supp" \
+  # Libraries stay loaded (tests/sanitizers/keep_libraries_loaded.c); the preload comes before
+  # the ASan runtime, hence verify_asan_link_order=0.
+  local keep_loaded="$dir/keep_libraries_loaded.so"
+  cc -shared -fPIC -O2 -o "$keep_loaded" "$ROOT/tests/sanitizers/keep_libraries_loaded.c"
+  ASAN_OPTIONS="${ASAN_OPTIONS//strict_string_checks=1:/}:verify_asan_link_order=0" \
+    LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizers/lsan_ui.supp" LD_PRELOAD="$keep_loaded" \
     xvfb-run -a -s "-screen 0 1280x1024x24" \
     ctest --test-dir "$dir" --output-on-failure -j 2 -L ui || status=1
   return $status

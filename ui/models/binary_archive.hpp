@@ -69,7 +69,9 @@ class ArchiveReader {
     const auto n = value<std::uint64_t>();
     if (n > size_ / sizeof(T)) throw std::runtime_error("cache entry larger than its file");
     std::vector<T> v(n);
-    std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
+    // An empty vector's data() may be null, and memcpy from or to null is undefined even for
+    // zero bytes (UBSan's nonnull-attribute check under ./run.sh sanitize).
+    if (n > 0) std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
     return v;
   }
   std::vector<std::string> texts() {
