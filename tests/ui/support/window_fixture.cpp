@@ -8,6 +8,18 @@
 #include "support/test_paths.hpp"
 
 namespace divenav::test {
+namespace {
+
+// Under AddressSanitizer (`./run.sh sanitize`) the demo's first start, simulation and
+// reconstruction included, runs about five times slower: 82 s at load 10 against the 60 s the
+// Release build is given. The waits stretch with it; what the tests check does not change.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSlowdown = 5;
+#else
+constexpr int kSlowdown = 1;
+#endif
+
+}  // namespace
 
 const std::filesystem::path& small_dive_log() {
   static const std::filesystem::path log = [] {
@@ -33,7 +45,7 @@ bool open_and_wait(ui::MainWindow& window, const std::string& path, int timeout_
   } else {
     window.open_path(QString::fromStdString(path));
   }
-  if (!finished.wait(timeout_ms)) return false;
+  if (!finished.wait(timeout_ms * kSlowdown)) return false;
   QTest::qWait(100);  // let the views paint
   return finished.first().first().toBool();
 }
