@@ -1,12 +1,8 @@
 #include "main_window_entry.hpp"
 
 #include <QApplication>
-#include <QEventLoop>
 #include <QFileInfo>
 #include <QImage>
-#include <QInputDialog>
-#include <QMessageBox>
-#include <QTimer>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,17 +13,13 @@
 #include "app_setup.hpp"
 #include "main_window.hpp"
 #include "vtk/gl_warm_up.hpp"
-#include "window/draw_watch.hpp"
-#include "window/plan_document.hpp"
 #include "window/stall_watch.hpp"
 #include "window/step_trace.hpp"
+#include "window/window_screenshot.hpp"
 
 namespace divenav::ui {
 
 namespace {
-
-// A view that has not drawn this long after the dive loaded counts as broken.
-constexpr int kDrawTimeout_ms = 30000;
 
 struct WindowOptions {
   std::optional<std::string> file;
@@ -110,76 +102,34 @@ struct StartupTimes {
 };
 StartupTimes startup_times;
 
-// Saves the window (after a plan still being evaluated, and a moment for the views to repaint)
-// and quits with the exit code.
-void save_window_and_quit(MainWindow& window, const StallWatch& stalls, const QString& png_path,
-                          double loaded_s) {
-  const double drawn_s = stalls.elapsed_ms() / 1000.0;
-  if (window.plan_document()->busy()) {
-    QEventLoop wait;
-    QObject::connect(window.plan_document(), &PlanDocument::evaluated, &wait, &QEventLoop::quit);
-    wait.exec();
-  }
-  QEventLoop settle;
-  QTimer::singleShot(300, &settle, &QEventLoop::quit);
-  settle.exec();
-  const QImage image = window.grab().toImage();
-  if (image.isNull() || !image.save(png_path, "PNG")) {
-    std::cerr << "divenav: could not write " << png_path.toStdString() << "\n";
-    QCoreApplication::exit(1);
-    return;
-  }
-  std::printf(
-      "wrote %s (%dx%d) of \"%s\": window created %.2f s and shown %.2f s, dive loaded %.1f s "
-      "and every view drawn %.1f s after start; longest GUI-thread stall %.0f ms (ending %.1f s "
-      "after start)\n",
-      png_path.toLocal8Bit().constData(), image.width(), image.height(),
-      window.windowTitle().toLocal8Bit().constData(), startup_times.created_s,
-      startup_times.shown_s, loaded_s, drawn_s, stalls.longest_stall_ms(),
-      stalls.longest_stall_end_ms() / 1000.0);
-  std::fflush(stdout);
-  QCoreApplication::exit(0);
-}
-
-// Saves the window once every view has drawn the loaded dive, then quits with the exit code.
-void take_screenshot_when_drawn(MainWindow& window, const StallWatch& stalls,
-                                const QString& png_path) {
-  auto* watch = new DrawWatch(window.view_widgets(), &window);
-  auto* deadline = new QTimer(&window);
-  static double loaded_ms = 0.0;
-  deadline->setSingleShot(true);
-  QObject::connect(&window, &MainWindow::load_finished, &window, [&, watch, deadline](bool ok) {
-    if (!ok) {
-      const QMessageBox* error = window.error_dialog();
-      std::cerr << "divenav: "
-                << (error ? (error->windowTitle() + ": " + error->text()).toStdString()
-                    : window.dive_choice_dialog()
-                        ? std::string("the file holds several dives: give --dive N")
-                        : std::string("loading was cancelled"))
-                << "\n";
-      QCoreApplication::exit(1);
-      return;
-    }
-    loaded_ms = stalls.elapsed_ms();
-    watch->reset();
-    deadline->start(kDrawTimeout_ms);
-  });
-  QObject::connect(deadline, &QTimer::timeout, &window, [watch] {
-    std::cerr << "divenav: " << watch->pending_names().join(", ").toStdString()
-              << " did not draw within " << kDrawTimeout_ms / 1000
-              << " s of the dive loading; no screenshot\n";
+// Saves the picture the WindowScreenshot took and quits with 0 (1 when it cannot be written,
+// or when the window could not show the file).
+void save_screenshot_and_quit(WindowScreenshot& shot, const MainWindow& window,
+                              const StallWatch& stalls, const QString& png_path) {
+  QObject::connect(&shot, &WindowScreenshot::failed, [](const QString& reason) {
+    std::cerr << "divenav: " << reason.toStdString() << "; no screenshot\n";
     QCoreApplication::exit(1);
   });
-  QObject::connect(watch, &DrawWatch::drawn, &window, [&, deadline, png_path] {
-    deadline->stop();
-    save_window_and_quit(window, stalls, png_path, loaded_ms / 1000.0);
-  });
-}
-
-// A plan alone (no dive): saved once the planner has evaluated it.
-void take_plan_screenshot(MainWindow& window, const StallWatch& stalls, const QString& png_path) {
-  QObject::connect(window.plan_document(), &PlanDocument::evaluated, &window,
-                   [&, png_path] { save_window_and_quit(window, stalls, png_path, 0.0); });
+  QObject::connect(&shot, &WindowScreenshot::taken,
+                   [&window, &stalls, png_path](const QImage& image, const ScreenshotTimes& times) {
+                     if (image.isNull() || !image.save(png_path, "PNG")) {
+                       std::cerr << "divenav: could not write " << png_path.toStdString() << "\n";
+                       QCoreApplication::exit(1);
+                       return;
+                     }
+                     std::printf(
+                         "wrote %s (%dx%d) of \"%s\": window created %.2f s and shown %.2f s, dive "
+                         "loaded %.1f s "
+                         "and every view drawn %.1f s after start; longest GUI-thread stall %.0f "
+                         "ms (ending %.1f "
+                         "s after start)\n",
+                         png_path.toLocal8Bit().constData(), image.width(), image.height(),
+                         window.windowTitle().toLocal8Bit().constData(), startup_times.created_s,
+                         startup_times.shown_s, times.loaded_s, times.drawn_s,
+                         stalls.longest_stall_ms(), stalls.longest_stall_end_ms() / 1000.0);
+                     std::fflush(stdout);
+                     QCoreApplication::exit(0);
+                   });
 }
 
 }  // namespace
@@ -213,10 +163,12 @@ int run_main_window(int argc, char** argv) {
   const bool plan_only = options.plan && !options.file;
   if (options.screenshot) {
     const QString png = QFileInfo(QString::fromStdString(*options.screenshot)).absoluteFilePath();
+    auto* shot = new WindowScreenshot(window, stalls);
+    save_screenshot_and_quit(*shot, window, stalls, png);
     if (plan_only) {
-      take_plan_screenshot(window, stalls, png);
+      shot->after_plan_evaluated();
     } else {
-      take_screenshot_when_drawn(window, stalls, png);
+      shot->after_dive_drawn();
     }
   }
   // A screenshot leaves no trace and ignores a crashed session, unless --restore is given.

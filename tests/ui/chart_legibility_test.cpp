@@ -8,17 +8,14 @@
 
 #include <QAbstractAxis>
 #include <QChart>
-#include <QGraphicsScene>
-#include <QGraphicsSimpleTextItem>
-#include <QGraphicsTextItem>
 #include <QTest>
-#include <QTextDocument>
 #include <functional>
 #include <memory>
 
 #include "models/dive_document.hpp"
 #include "models/dive_loader.hpp"
 #include "models/time_cursor.hpp"
+#include "support/chart_texts.hpp"
 #include "support/window_fixture.hpp"
 #include "views/curve_chart_view.hpp"
 #include "views/depth_profile_view.hpp"
@@ -54,46 +51,10 @@ struct SmallDiveDocument {
   }
 };
 
-struct TextBox {
-  QString text;
-  QRectF box;  // in the chart view's widget pixels
-};
-
-// The tight box of a text item, mapped to the view (rotated titles too).
-QRectF tight_box(const QGraphicsItem* item, const QChartView* view) {
-  QRectF local = item->boundingRect();
-  if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item)) {
-    const double margin = text->document()->documentMargin();
-    local.adjust(margin, margin, -margin, -margin);
-  }
-  const QPolygonF scene = item->mapToScene(local);
-  return view->mapFromScene(scene).boundingRect();
-}
-
-QString text_of(const QGraphicsItem* item) {
-  if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item)) return text->toPlainText();
-  if (const auto* simple = dynamic_cast<const QGraphicsSimpleTextItem*>(item))
-    return simple->text();
-  return {};
-}
-
-// Every shown text of a chart view (Qt Charts makes each one a text item in the scene).
-std::vector<TextBox> chart_texts(const QChartView* view) {
-  std::vector<TextBox> out;
-  for (const QGraphicsItem* item : view->scene()->items()) {
-    if (!item->isVisible() || item->effectiveOpacity() == 0.0) continue;
-    const QString text = text_of(item).trimmed();
-    if (text.isEmpty()) continue;
-    out.push_back({text, tight_box(item, view)});
-  }
-  return out;
-}
-
-std::string describe(const TextBox& t) {
-  return "'" + t.text.toStdString() + "' at " + std::to_string(int(t.box.x())) + "," +
-         std::to_string(int(t.box.y())) + " " + std::to_string(int(t.box.width())) + "x" +
-         std::to_string(int(t.box.height()));
-}
+using test::chart_look;
+using test::chart_texts;
+using test::describe;
+using test::TextBox;
 
 // Renders `widget` at every size and checks the texts of each chart it shows.
 void check_every_size(QWidget& widget, const std::function<std::vector<QChartView*>()>& charts,
@@ -109,8 +70,8 @@ void check_every_size(QWidget& widget, const std::function<std::vector<QChartVie
       QTest::qWait(50);
       std::vector<QString> now;
       for (QChartView* chart : charts()) {
-        for (const TextBox& t : chart_texts(chart))
-          now.push_back(t.text + QString(" %1,%2").arg(t.box.x()).arg(t.box.y()));
+        const std::vector<QString> look = chart_look(chart);
+        now.insert(now.end(), look.begin(), look.end());
       }
       if (look > 0 && now == last) break;
       last = std::move(now);
