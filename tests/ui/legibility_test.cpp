@@ -9,6 +9,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QPainter>
+#include <QScrollBar>
 #include <QTest>
 
 #include "geo/georeference.hpp"
@@ -22,6 +23,7 @@
 #include "views/label_placer.hpp"
 #include "views/plan_painter.hpp"
 #include "views/summary_panel.hpp"
+#include "views/whole_row_scroll_area.hpp"
 
 namespace divenav::ui {
 namespace {
@@ -102,6 +104,42 @@ TEST(Legibility, SummaryRowsKeepTheirHeightAtEverySize) {
     }
     EXPECT_GT(boxes.size(), 8u);
     EXPECT_FALSE(any_overlap(boxes)) << size.width() << "x" << size.height();
+  }
+}
+
+// A Summary dock shorter than its figures (as at 1280x800 on the demo) scrolls, and shows only
+// whole rows wherever it is scrolled to: each label is either entirely in the visible part or
+// not in it at all (the last row used to be cut at the dock's bottom edge).
+TEST(Legibility, ASummaryThatScrollsShowsOnlyWholeRows) {
+  DiveDocument document;
+  document.set_data(dive_with_fixes());
+  SummaryPanel panel(&document);
+  auto* scroll = panel.findChild<WholeRowScrollArea*>("summary_scroll");
+  ASSERT_NE(scroll, nullptr);
+  for (const QSize size : {QSize(470, 90), QSize(470, 125), QSize(300, 160)}) {
+    panel.resize(size);
+    panel.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+    QTest::qWait(30);
+    QScrollBar* bar = scroll->verticalScrollBar();
+    ASSERT_GT(bar->maximum(), 0) << "the figures fit: nothing to check";
+    for (const int asked : {0, bar->singleStep(), bar->maximum() / 2, bar->maximum()}) {
+      bar->setValue(asked);
+      QTest::qWait(10);
+      const QRect shown = scroll->viewport()->rect();
+      int whole = 0;
+      for (const QLabel* label : panel.labels()) {
+        if (!label->isVisible() || label->text().isEmpty()) continue;
+        const QRect box(label->mapTo(scroll->viewport(), QPoint(0, 0)), label->size());
+        if (!box.intersects(shown)) continue;
+        EXPECT_TRUE(shown.contains(box))
+            << size.width() << "x" << size.height() << " scrolled to " << bar->value() << ": '"
+            << label->text().toStdString() << "' is cut (" << box.top() << " to " << box.bottom()
+            << " in a view of " << shown.height() << ")";
+        ++whole;
+      }
+      EXPECT_GE(whole, 2) << size.width() << "x" << size.height();
+    }
   }
 }
 

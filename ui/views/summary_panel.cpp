@@ -2,12 +2,12 @@
 
 #include <QFormLayout>
 #include <QLabel>
-#include <QScrollArea>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "models/dive_document.hpp"
 #include "models/text_format.hpp"
+#include "views/whole_row_scroll_area.hpp"
 #include "window/step_trace.hpp"
 
 namespace divenav::ui {
@@ -21,18 +21,17 @@ QString q(const std::string& s) {
 SummaryPanel::SummaryPanel(DiveDocument* document, QWidget* parent)
     : QWidget(parent), document_(document) {
   setAutoFillBackground(true);
-  // The figures scroll when the dock is short, instead of being squeezed over each other.
+  // The figures scroll when the dock is short, instead of being squeezed over each other, and
+  // only whole rows show (at 1280x800 the dock holds about eight).
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
-  auto* scroll = new QScrollArea(this);
+  auto* scroll = new WholeRowScrollArea(this);
   scroll->setObjectName("summary_scroll");
-  scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   outer->addWidget(scroll);
   content_ = new QWidget(scroll);
   content_->setObjectName("summary_content");
-  scroll->setWidget(content_);
   auto* layout = new QVBoxLayout(content_);
   title_ = new QLabel(content_);
   title_->setWordWrap(true);
@@ -48,13 +47,11 @@ SummaryPanel::SummaryPanel(DiveDocument* document, QWidget* parent)
   figures_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   figures_->setVerticalSpacing(4);
   layout->addLayout(figures_);
-  warnings_ = new QLabel(content_);
-  warnings_->setObjectName("summary_warnings");
-  warnings_->setWordWrap(true);
-  warnings_->setTextFormat(Qt::PlainText);
-  warnings_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  layout->addWidget(warnings_);
+  notes_ = new QVBoxLayout();
+  notes_->setSpacing(4);
+  layout->addLayout(notes_);
   layout->addStretch(1);
+  scroll->set_content(content_);
   connect(document_, &DiveDocument::changed, this, &SummaryPanel::on_document_changed);
   on_document_changed();
 }
@@ -66,7 +63,7 @@ QString SummaryPanel::text() const {
     auto* value = qobject_cast<QLabel*>(figures_->itemAt(row, QFormLayout::FieldRole)->widget());
     if (label && value) lines << label->text() + " " + value->text();
   }
-  lines << warnings_->text();
+  for (const QLabel* note : note_labels_) lines << note->text();
   return lines.join('\n');
 }
 
@@ -79,7 +76,7 @@ std::vector<QLabel*> SummaryPanel::labels() const {
       }
     }
   }
-  out.push_back(warnings_);
+  out.insert(out.end(), note_labels_.begin(), note_labels_.end());
   return out;
 }
 
@@ -89,7 +86,7 @@ void SummaryPanel::on_document_changed() {
   const DiveData& data = *document_->data();
   title_->setText(data.title.empty() ? tr("No dive loaded") : q(data.title));
   if (!data.summary || data.track.size() == 0) {
-    warnings_->clear();
+    show_notes({});
     return;
   }
   const DiveSummary& s = *data.summary;
@@ -140,7 +137,22 @@ void SummaryPanel::on_document_changed() {
   for (const std::string& missing : s.not_estimated) notes << tr("Not estimated: ") + q(missing);
   for (const std::string& note : data.notes) notes << tr("Note: ") + q(note);
   if (notes.isEmpty()) notes << tr("No warnings.");
-  warnings_->setText(notes.join("\n"));
+  show_notes(notes);
+}
+
+void SummaryPanel::show_notes(const QStringList& notes) {
+  for (QLabel* label : note_labels_) delete label;
+  note_labels_.clear();
+  for (const QString& note : notes) {
+    auto* label = new QLabel(note, content_);
+    label->setObjectName("summary_note");
+    label->setWordWrap(true);
+    label->setTextFormat(Qt::PlainText);
+    label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    notes_->addWidget(label);
+    note_labels_.push_back(label);
+  }
 }
 
 }  // namespace divenav::ui

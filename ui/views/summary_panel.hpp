@@ -6,6 +6,7 @@
 
 class QLabel;
 class QFormLayout;
+class QVBoxLayout;
 
 namespace divenav::ui {
 
@@ -23,12 +24,14 @@ class SummaryPanel : public QWidget {
 
  private:
   void on_document_changed();
+  void show_notes(const QStringList& notes);
 
   DiveDocument* document_;
   QWidget* content_;
   QLabel* title_;
   QFormLayout* figures_;
-  QLabel* warnings_;
+  QVBoxLayout* notes_;  // one label per warning or note: each a whole row when scrolled
+  std::vector<QLabel*> note_labels_;
 };
 
 }  // namespace divenav::ui
