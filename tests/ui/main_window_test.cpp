@@ -147,6 +147,26 @@ TEST(MainWindow, TheTimeCursorIsSharedByEveryView) {
   EXPECT_GT(test::count_pixels_near(column, qcolor(cursor_colour()), 50), column.height() / 2);
 }
 
+// The heading comparison and signals views sit behind the depth profile's tab: they take the
+// dive when the user brings them up, not in the slot in which the window takes it (most of that
+// slot's time on the GUI thread was theirs).
+TEST(MainWindow, ViewsBehindATabTakeTheDiveWhenBroughtUp) {
+  MainWindow window(nullptr, MainWindow::Layout::fresh);
+  ASSERT_TRUE(test::open_and_wait(window, test::small_dive_log().string()));
+  ASSERT_TRUE(window.heading_view()->visibleRegion().isEmpty());  // behind the tab
+  EXPECT_EQ(window.heading_view()->heading_chart()->curve_count(), 0u);
+  EXPECT_EQ(window.signals_view()->axes_chart()->curve_count(), 0u);
+  window.findChild<QDockWidget*>("heading_dock")->raise();
+  QTest::qWait(50);
+  EXPECT_EQ(window.heading_view()->heading_chart()->curve_count(), 7u);
+  window.findChild<QDockWidget*>("signals_dock")->raise();
+  QTest::qWait(50);
+  EXPECT_GE(window.signals_view()->axes_chart()->curve_count(), 3u);
+  // Shown views follow the next dive at once.
+  ASSERT_TRUE(test::open_and_wait(window, test::small_dive_log().string()));
+  EXPECT_GE(window.signals_view()->axes_chart()->curve_count(), 3u);
+}
+
 TEST(MainWindow, ABadFileShowsWhereItIsWrongAndTheWindowStaysUsable) {
   MainWindow window;
   ASSERT_TRUE(test::open_and_wait(window, test::small_dive_log().string()));

@@ -11,6 +11,7 @@
 #include "models/view_preparation.hpp"
 #include "views/chart_stack.hpp"
 #include "views/curve_chart_view.hpp"
+#include "views/take_when_shown.hpp"
 #include "window/step_trace.hpp"
 
 namespace divenav::ui {
@@ -52,7 +53,8 @@ HeadingComparisonView::HeadingComparisonView(DiveDocument* document, TimeCursor*
   layout->addWidget(stack_, 1);
   link_time_spans(headings_, residuals_);
   connect(band_box_, &QComboBox::currentIndexChanged, this, &HeadingComparisonView::rebuild);
-  connect(document_, &DiveDocument::changed, this, &HeadingComparisonView::on_document_changed);
+  hand_over_ = new TakeWhenShown(this, [this] { on_document_changed(); });
+  connect(document_, &DiveDocument::changed, hand_over_, &TakeWhenShown::request);
   on_document_changed();
 }
 

@@ -14,6 +14,7 @@ namespace divenav::ui {
 class ChartStack;
 class CurveChartView;
 class DiveDocument;
+class TakeWhenShown;
 class TimeCursor;
 
 class HeadingComparisonView : public QWidget {
@@ -27,6 +28,8 @@ class HeadingComparisonView : public QWidget {
 
  private:
   void on_document_changed();
+
+  TakeWhenShown* hand_over_;  // put off while behind another dock's tab
   void rebuild();
 
   DiveDocument* document_;

@@ -8,6 +8,7 @@
 #include "models/prepared_views.hpp"
 #include "views/chart_stack.hpp"
 #include "views/curve_chart_view.hpp"
+#include "views/take_when_shown.hpp"
 #include "window/step_trace.hpp"
 
 namespace divenav::ui {
@@ -43,7 +44,8 @@ SignalsView::SignalsView(DiveDocument* document, TimeCursor* cursor, QWidget* pa
   layout->addWidget(stack_, 1);
   link_time_spans(axes_, filtered_);
   link_time_spans(filtered_, magnitude_);
-  connect(document_, &DiveDocument::changed, this, &SignalsView::on_document_changed);
+  hand_over_ = new TakeWhenShown(this, [this] { on_document_changed(); });
+  connect(document_, &DiveDocument::changed, hand_over_, &TakeWhenShown::request);
   on_document_changed();
 }
 

@@ -12,6 +12,7 @@ namespace divenav::ui {
 class ChartStack;
 class CurveChartView;
 class DiveDocument;
+class TakeWhenShown;
 class TimeCursor;
 
 class SignalsView : public QWidget {
@@ -25,6 +26,8 @@ class SignalsView : public QWidget {
 
  private:
   void on_document_changed();
+
+  TakeWhenShown* hand_over_;  // put off while behind another dock's tab
 
   DiveDocument* document_;
   QLabel* note_;
