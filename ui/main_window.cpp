@@ -1,3 +1,6 @@
+// The main window's composition root: the views and their docks, menus, the planning mode,
+// the title, closing and drops. Opening a dive is in main_window_loading.cpp, the file commands
+// (sessions, exports, plans) in main_window_files.cpp.
 #include "main_window.hpp"
 
 #include <QAction>
@@ -6,10 +9,6 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QFutureWatcher>
-#include <QInputDialog>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
@@ -21,22 +20,10 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
-#include <QtConcurrent/QtConcurrentRun>
-#include <cstdio>
-#include <nlohmann/json.hpp>
 #include <utility>
 
-#include "dialogs/import_dialog.hpp"
-#include "export/track_export.hpp"
-#include "io/file_text.hpp"
-#include "io/input_error.hpp"
-#include "models/demo_cache.hpp"
 #include "models/dive_document.hpp"
-#include "models/dive_loader.hpp"
-#include "models/session_file.hpp"
 #include "models/time_cursor.hpp"
-#include "render/plan_slate.hpp"
-#include "render/view_pictures.hpp"
 #include "views/curve_chart_view.hpp"
 #include "views/depth_profile_view.hpp"
 #include "views/heading_comparison_view.hpp"
@@ -55,29 +42,6 @@
 #include "window/step_trace.hpp"
 
 namespace divenav::ui {
-
-namespace {
-
-// Formats are found from the content (docs/formats.md); the filter only helps to find files.
-const QString kOpenFilter = QObject::tr(
-    "Dive files (*.csv *.csv.gz *.gz *.divenav *.json *.fit *.xml *.ssrf *.uddf *.zip);;"
-    "Sensor logs and phone recordings (*.csv *.csv.gz *.gz *.zip);;"
-    "Dive computers (*.json *.fit *.xml *.ssrf *.uddf);;Scooter consoles (*.csv);;"
-    "DiveNav sessions (*.divenav *.json);;All files (*)");
-
-std::filesystem::path to_path(const QString& path) {
-  return std::filesystem::path(path.toStdString());
-}
-
-QString last_directory() {
-  return RecentFiles::last_directory();
-}
-
-void remember_directory(const QString& file) {
-  RecentFiles::remember_directory(file);
-}
-
-}  // namespace
 
 MainWindow::MainWindow(QWidget* parent, Layout layout)
     : QMainWindow(parent),
@@ -299,136 +263,6 @@ void MainWindow::show_shortcuts() {
          "export track · Esc cancel loading"));
 }
 
-void MainWindow::open_path(const QString& path, const ProcessSettings& settings,
-                           std::size_t dive_number) {
-  const std::filesystem::path file = to_path(path);
-  load_settings_ = settings;
-  show_loading(tr("Opening %1").arg(QFileInfo(path).fileName()));
-  job_->start(path, [file, settings, dive_number](const std::atomic<bool>& cancel,
-                                                  const LoadJob::Progress& progress) {
-    return load_input(file, settings, progress, &cancel, dive_number);
-  });
-}
-
-void MainWindow::open_demo() {
-  show_loading(tr("Preparing the demo dive"));
-  job_->start(QString(), [](const std::atomic<bool>& cancel, const LoadJob::Progress& progress) {
-    return cached_demo_dive({}, progress, &cancel);
-  });
-}
-
-bool MainWindow::busy() const {
-  return job_->busy();
-}
-
-void MainWindow::cancel_loading() {
-  job_->cancel();
-}
-
-void MainWindow::show_loading(const QString& what) {
-  progress_label_->setText(what);
-  progress_->setValue(0);
-  for (QWidget* w : std::initializer_list<QWidget*>{progress_label_, progress_, cancel_button_})
-    w->show();
-}
-
-void MainWindow::show_progress(double fraction, const QString& stage) {
-  progress_->setValue(static_cast<int>(fraction * 1000.0));
-  progress_->setFormat(stage + "  %p%");
-}
-
-void MainWindow::on_job_finished(const LoadOutcome& outcome) {
-  const StepTrace step("the window takes the loaded dive");
-  for (QWidget* w : std::initializer_list<QWidget*>{progress_label_, progress_, cancel_button_})
-    w->hide();
-  const bool restored = std::exchange(restoring_, false);
-  const QString& path = job_->path();
-  const QString name = path.isEmpty() ? tr("the demo dive") : QFileInfo(path).fileName();
-  if (outcome.cancelled) {
-    statusBar()->showMessage(
-        tr("Loading %1 cancelled; the dive shown before is still open.").arg(name), 8000);
-    emit load_finished(false);
-    return;
-  }
-  if (!outcome.dive_choices.isEmpty()) {
-    ask_which_dive(path, outcome.dive_choices);
-    emit load_finished(false);
-    return;
-  }
-  if (!outcome.error.isEmpty() || !outcome.data) {
-    show_error(tr("Could not open %1").arg(name), outcome.error);
-    emit load_finished(false);
-    return;
-  }
-  if (!path.isEmpty() && layout_ == Layout::restored && !restored) recent_->remember(path);
-  const bool is_session = outcome.data->kind == InputKind::session;
-  apply_loaded(outcome.data, outcome.views);
-  // Applying a session's saved view is not a change to it; a restored autosave is unsaved work.
-  session_->opened(is_session && !restored ? path : QString());
-  if (restored) session_->mark_modified();
-  if (!outcome.data->plan_json.empty()) {
-    plan_document_->restore_text(outcome.data->plan_json);
-    set_planning_mode(true);
-  }
-  autosave_->input_changed();
-  emit load_finished(true);
-}
-
-void MainWindow::apply_loaded(std::shared_ptr<DiveData> data,
-                              std::shared_ptr<const PreparedViews> views) {
-  const Track& track = data->track;
-  const std::optional<ViewState> saved = data->saved_view;
-  cursor_->set_range(track.size() ? track.t_s.front() : 0.0, track.size() ? track.t_s.back() : 0.0);
-  document_->set_data(std::move(data), std::move(views));
-  if (saved) apply_view_state(*saved);
-  statusBar()->showMessage(
-      tr("%1 samples, %2 min")
-          .arg(track.size())
-          .arg(track.size() ? (track.t_s.back() - track.t_s.front()) / 60.0 : 0.0, 0, 'f', 1),
-      8000);
-}
-
-void MainWindow::show_error(const QString& title, const QString& message) {
-  if (error_dialog_) error_dialog_->close();
-  auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
-  box->setObjectName("error_dialog");
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  box->setInformativeText(
-      document_->empty() ? tr("Nothing was changed on disk.")
-                         : tr("Nothing was changed on disk; the dive shown before stays open."));
-  error_dialog_ = box;
-  box->open();
-  statusBar()->showMessage(title, 8000);
-}
-
-void MainWindow::ask_which_dive(const QString& path, const QStringList& choices) {
-  if (dive_dialog_) dive_dialog_->close();
-  auto* dialog = new QInputDialog(this);
-  dialog->setObjectName("dive_choice_dialog");
-  dialog->setAttribute(Qt::WA_DeleteOnClose);
-  dialog->setWindowTitle(tr("Pick the dive"));
-  dialog->setLabelText(tr("%1 holds %2 dives. Which one should be opened?")
-                           .arg(QFileInfo(path).fileName())
-                           .arg(choices.size()));
-  dialog->setComboBoxItems(choices);
-  dialog->setComboBoxEditable(false);
-  dialog->setOption(QInputDialog::UseListViewForComboBoxItems);
-  connect(dialog, &QInputDialog::textValueSelected, this,
-          [this, path, choices](const QString& text) {
-            const auto index = choices.indexOf(text);
-            if (index >= 0) open_path(path, load_settings_, static_cast<std::size_t>(index) + 1);
-          });
-  dive_dialog_ = dialog;
-  dialog->open();
-  statusBar()->showMessage(tr("%1 holds several dives: pick one").arg(QFileInfo(path).fileName()),
-                           8000);
-}
-
-QInputDialog* MainWindow::dive_choice_dialog() const {
-  return dive_dialog_.data();
-}
-
 std::vector<QWidget*> MainWindow::view_widgets() const {
   // The summary draws in the widget its scroll area shows.
   std::vector<QWidget*> out{track_3d_->vtk_widget(), plan_->canvas(),
@@ -439,141 +273,6 @@ std::vector<QWidget*> MainWindow::view_widgets() const {
     out.push_back(chart->viewport());  // a chart paints in its viewport
   }
   return out;
-}
-
-QMessageBox* MainWindow::error_dialog() const {
-  return error_dialog_.data();
-}
-
-ViewState MainWindow::view_state() const {
-  ViewState state;
-  state.colouring = colouring_name(track_3d_->colouring());
-  state.depth_exaggeration = track_3d_->depth_exaggeration();
-  state.ellipse_spacing_s = plan_->canvas()->style().ellipse_spacing_s;
-  state.plan_grid = plan_->canvas()->style().lat_lon_grid ? "latlon" : "metres";
-  if (!document_->empty()) state.cursor_t_s = cursor_->time_s();
-  return state;
-}
-
-void MainWindow::apply_view_state(const ViewState& state) {
-  if (const auto colouring = colouring_from_name(state.colouring))
-    track_3d_->set_colouring(*colouring);
-  if (state.depth_exaggeration) track_3d_->set_depth_exaggeration(*state.depth_exaggeration);
-  plan_->set_ellipse_spacing_s(state.ellipse_spacing_s);
-  plan_->set_lat_lon_grid(state.plan_grid == "latlon");
-  if (state.cursor_t_s) cursor_->set_time_s(*state.cursor_t_s);
-}
-
-void MainWindow::save_session_to(const QString& path) {
-  session_->save_to(path, *document_->data(), view_state(), session_extras());
-  recent_->remember(path);
-  statusBar()->showMessage(tr("Session saved to %1").arg(path), 8000);
-}
-
-void MainWindow::export_track_to(const QString& path) {
-  const auto format = track_format_from_path(to_path(path));
-  if (!format) throw std::runtime_error("give the file a .csv, .geojson, .gpx or .kml extension");
-  TrackExportSettings settings;
-  settings.every_s = *format == TrackFormat::csv ? 0.0 : 1.0;
-  settings.name = document_->data()->title;
-  export_track(to_path(path), document_->track(), *format, settings);
-  statusBar()->showMessage(tr("Track exported to %1").arg(path), 8000);
-}
-
-void MainWindow::export_pictures_to(const QString& directory) {
-  const auto data = document_->data();
-  const ViewState state = view_state();
-  const QSize size(1280, 800);
-  for (const ViewId view : all_views()) {
-    const QImage image =
-        view == ViewId::track3d
-            ? track_3d_->vtk_widget()->grabFramebuffer()
-            : render_2d_view(view, data, state, cursor_->time_s(), size, document_->views());
-    const QString path = QDir(directory).filePath(QString::fromStdString(view_name(view)) + ".png");
-    if (!image.save(path, "PNG")) throw std::runtime_error("could not write " + path.toStdString());
-  }
-  statusBar()->showMessage(tr("Pictures of every view written to %1").arg(directory), 8000);
-}
-
-void MainWindow::choose_and_open() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a log, track or session"),
-                                                    last_directory(), kOpenFilter);
-  if (path.isEmpty()) return;
-  remember_directory(path);
-  open_path(path);
-}
-
-void MainWindow::choose_and_open_folder() {
-  const QString path = QFileDialog::getExistingDirectory(
-      this, tr("Open a phone recording (Sensor Logger or phyphox folder)"), last_directory());
-  if (path.isEmpty()) return;
-  remember_directory(path);
-  open_path(path);
-}
-
-void MainWindow::choose_and_import() {
-  const QString path =
-      QFileDialog::getOpenFileName(this, tr("Import a sensor log"), last_directory(),
-                                   tr("Sensor logs (*.csv *.csv.gz *.gz);;All files (*)"));
-  if (path.isEmpty()) return;
-  remember_directory(path);
-  ImportDialog dialog(this);
-  if (dialog.exec() != QDialog::Accepted) return;
-  open_path(path, dialog.settings());
-}
-
-void MainWindow::save_session() {
-  if (session_->path().isEmpty()) {
-    save_session_as();
-    return;
-  }
-  try {
-    save_session_to(session_->path());
-  } catch (const std::exception& error) {
-    show_error(tr("Could not save the session"), QString::fromStdString(error.what()));
-  }
-}
-
-void MainWindow::save_session_as() {
-  if (document_->empty()) return;
-  QString path = QFileDialog::getSaveFileName(this, tr("Save session"), last_directory(),
-                                              tr("DiveNav sessions (*.divenav)"));
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += ".divenav";
-  remember_directory(path);
-  try {
-    save_session_to(path);
-  } catch (const std::exception& error) {
-    show_error(tr("Could not save the session"), QString::fromStdString(error.what()));
-  }
-}
-
-void MainWindow::choose_and_export_track() {
-  if (document_->empty()) return;
-  QString filter;
-  QString path = QFileDialog::getSaveFileName(
-      this, tr("Export track"), last_directory(),
-      tr("GPX (*.gpx);;KML (*.kml);;GeoJSON (*.geojson);;DiveNav track CSV (*.csv)"), &filter);
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += "." + filter.section("*.", 1).section(')', 0, 0);
-  remember_directory(path);
-  try {
-    export_track_to(path);
-  } catch (const std::exception& error) {
-    show_error(tr("Could not export the track"), QString::fromStdString(error.what()));
-  }
-}
-
-void MainWindow::choose_and_export_pictures() {
-  if (document_->empty()) return;
-  const QString directory =
-      QFileDialog::getExistingDirectory(this, tr("Folder for the pictures"), last_directory());
-  if (directory.isEmpty()) return;
-  try {
-    export_pictures_to(directory);
-  } catch (const std::exception& error) {
-    show_error(tr("Could not export the pictures"), QString::fromStdString(error.what()));
-  }
 }
 
 void MainWindow::mark_modified() {
@@ -594,140 +293,11 @@ void MainWindow::set_planning_mode(bool on) {
   if (!plan_document_->has_plan() && !plan_document_->busy()) new_plan();
 }
 
-void MainWindow::new_plan() {
-  plan_editor_->show_plan(PlanEditor::starter_plan());
-  plan_document_->set_plan(PlanEditor::starter_plan());
-  set_planning_mode(true);
-}
-
-void MainWindow::open_plan(const QString& path) {
-  plan_document_->open(path);
-  set_planning_mode(true);
-}
-
-void MainWindow::save_plan_to(const QString& path) {
-  plan_document_->save_to(path);
-  statusBar()->showMessage(tr("Plan saved to %1").arg(path), 8000);
-}
-
-void MainWindow::choose_and_open_plan() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a dive plan"), last_directory(),
-                                                    tr("DiveNav plans (*.json);;All files (*)"));
-  if (path.isEmpty()) return;
-  remember_directory(path);
-  open_plan(path);
-}
-
-void MainWindow::save_plan() {
-  if (plan_document_->path().isEmpty()) {
-    save_plan_as();
-    return;
-  }
-  try {
-    save_plan_to(plan_document_->path());
-  } catch (const std::exception& error) {
-    show_error(tr("Could not save the plan"), QString::fromStdString(error.what()));
-  }
-}
-
-void MainWindow::save_plan_as() {
-  if (!plan_document_->has_plan()) return;
-  QString path = QFileDialog::getSaveFileName(this, tr("Save plan"), last_directory(),
-                                              tr("DiveNav plans (*.json)"));
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += ".json";
-  remember_directory(path);
-  try {
-    save_plan_to(path);
-  } catch (const std::exception& error) {
-    show_error(tr("Could not save the plan"), QString::fromStdString(error.what()));
-  }
-}
-
-void MainWindow::export_plan_to(const QString& slate_pdf) {
-  const PlanEvaluation& e = plan_document_->evaluation();
-  if (!e.plan || !e.outcome) {
-    emit plan_exported(tr("the plan has not been evaluated (or the planner refused it)"));
-    return;
-  }
-  const std::filesystem::path pdf = to_path(slate_pdf);
-  auto* watcher = new QFutureWatcher<QString>(this);
-  connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, slate_pdf] {
-    const QString error = watcher->result();
-    watcher->deleteLater();
-    if (error.isEmpty()) {
-      statusBar()->showMessage(tr("Slate and route written beside %1").arg(slate_pdf), 8000);
-    } else {
-      show_error(tr("Could not export the plan"), error);
-    }
-    emit plan_exported(error);
-  });
-  watcher->setFuture(QtConcurrent::run([plan = e.plan, outcome = e.outcome, pdf]() -> QString {
-    try {
-      std::filesystem::path png = pdf;
-      write_plan_slate(pdf, png.replace_extension(".png"), *plan, *outcome);
-      if (const auto gpx = route_gpx(*plan, *outcome)) {
-        std::filesystem::path route = pdf;
-        write_file_text(route.replace_extension(".gpx"), *gpx);
-      }
-    } catch (const std::exception& error) {
-      return QString::fromStdString(error.what());
-    }
-    return QString();
-  }));
-}
-
-void MainWindow::choose_and_export_plan() {
-  if (!plan_document_->has_plan()) return;
-  QString path = QFileDialog::getSaveFileName(this, tr("Export the plan's slate"), last_directory(),
-                                              tr("Slate PDF (*.pdf)"));
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += ".pdf";
-  remember_directory(path);
-  export_plan_to(path);
-}
-
 void MainWindow::show_plan_overlay() {
   const Track* track = document_->empty() ? nullptr : &document_->track();
   const auto overlay = plan_overlay(plan_document_->evaluation(), track);
   plan_->canvas()->set_plan_overlay(overlay ? std::make_shared<const PlanOverlay>(*overlay)
                                             : nullptr);
-}
-
-SessionExtras MainWindow::session_extras() const {
-  SessionExtras extras;
-  // Only a plan that is JSON: an unreadable file opened as a plan is not kept in sessions.
-  if (plan_document_->has_plan() && nlohmann::json::accept(plan_document_->text()))
-    extras.plan_json = plan_document_->text();
-  return extras;
-}
-
-void MainWindow::start_autosave() {
-  autosave_->start();
-}
-
-bool MainWindow::offer_restore(RestoreAnswer answer) {
-  const std::optional<QDateTime> written = autosave_->left_over();
-  if (!written) return false;
-  const QString when = written->toString("HH:mm");
-  bool accept = answer == RestoreAnswer::accept;
-  if (answer == RestoreAnswer::ask) {
-    accept = QMessageBox::question(
-                 this, tr("Restore the session?"),
-                 tr("DiveNav did not close cleanly; restore the session from %1?").arg(when),
-                 QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
-  }
-  if (!accept) {
-    autosave_->set_aside_left_over();
-    return false;
-  }
-  std::printf("restoring the session autosaved at %s (%s)\n", when.toLocal8Bit().constData(),
-              autosave_->file_path().toLocal8Bit().constData());
-  std::fflush(stdout);
-  // Read into memory by the load job before the next autosave replaces the file.
-  restoring_ = true;
-  open_path(autosave_->file_path());
-  return true;
 }
 
 void MainWindow::update_title() {

@@ -3,9 +3,13 @@
 // depth profile, Kalman comparison and signals below, the timeline at the bottom; all views
 // follow one time cursor. Files load on a worker thread with a progress bar and a cancel
 // button; a bad file shows its error (file:line:column) and leaves the current dive in place.
+// Defined in three files: main_window.cpp (the composition root: views, docks, menus, planning
+// mode, title, closing), main_window_loading.cpp (opening a dive and what comes of it) and
+// main_window_files.cpp (the open/save/export dialogs, sessions and plans).
 #include <QMainWindow>
 #include <QPointer>
 #include <QString>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -119,6 +123,8 @@ class MainWindow : public QMainWindow {
   void on_job_finished(const LoadOutcome& outcome);
   void show_progress(double fraction, const QString& stage);
   void apply_loaded(std::shared_ptr<DiveData> data, std::shared_ptr<const PreparedViews> views);
+  // Runs `action`; an exception is shown as an error titled `title`, with its reason.
+  void run_or_show_error(const QString& title, const std::function<void()>& action);
   void show_error(const QString& title, const QString& message);
   void ask_which_dive(const QString& path, const QStringList& choices);
   void apply_view_state(const ViewState& state);
