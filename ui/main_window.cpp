@@ -20,6 +20,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <algorithm>
 #include <utility>
 
 #include "models/dive_document.hpp"
@@ -165,8 +166,11 @@ void MainWindow::size_planner() {
   auto* planner = findChild<QDockWidget*>("planner_dock");
   if (!planner->isVisible()) return;
   resizeDocks({planner}, {static_cast<int>(0.45 * width())}, Qt::Horizontal);
-  resizeDocks({findChild<QDockWidget*>("depth_dock")}, {static_cast<int>(0.22 * height())},
-              Qt::Vertical);
+  // The charts keep the height at which their labels stay legible (a 210-pixel chart,
+  // tests/ui/chart_legibility_test.cpp; the dock adds its title and tabs).
+  constexpr int kLegibleChartDock_px = 260;
+  resizeDocks({findChild<QDockWidget*>("depth_dock")},
+              {std::max(static_cast<int>(0.22 * height()), kLegibleChartDock_px)}, Qt::Vertical);
 }
 
 void MainWindow::showEvent(QShowEvent* event) {

@@ -32,6 +32,9 @@ namespace {
 // little more.
 const QSize kSizes[] = {{640, 400},  {1280, 800}, {1600, 1000}, {1280, 210},
                         {1280, 250}, {1600, 290}, {1600, 320}};
+// The depth dock in the planning mode at 1280x800: the depth profile only (the charts of the
+// tabs behind it are shown one at a time there, ChartStack).
+const QSize kPlanningDepthDock(1280, 170);
 
 // The small simulated dive (600 s at 20 Hz, log and truth), processed as the window does: every
 // heading method, the truth and the filtered signals are there.
@@ -58,8 +61,11 @@ using test::TextBox;
 
 // Renders `widget` at every size and checks the texts of each chart it shows.
 void check_every_size(QWidget& widget, const std::function<std::vector<QChartView*>()>& charts,
-                      const std::string& view_name, std::size_t fewest_texts) {
-  for (const QSize size : kSizes) {
+                      const std::string& view_name, std::size_t fewest_texts,
+                      const std::vector<QSize>& extra_sizes = {}) {
+  std::vector<QSize> sizes(std::begin(kSizes), std::end(kSizes));
+  sizes.insert(sizes.end(), extra_sizes.begin(), extra_sizes.end());
+  for (const QSize size : sizes) {
     widget.resize(size);
     widget.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&widget));
@@ -115,8 +121,8 @@ TEST(ChartLegibility, TheDepthProfilesTextsNeitherOverlapNorAreClipped) {
   DepthProfileView view(&document, &cursor);
   view.setObjectName("depth_chart");
   // Axis titles, at least 3 tick labels on each of three axes, two legend entries.
-  check_every_size(
-      view, [&] { return std::vector<QChartView*>{&view}; }, "depth profile", 14);
+  check_every_size(view, [&] { return std::vector<QChartView*>{&view}; }, "depth profile", 14,
+                   {kPlanningDepthDock});
 }
 
 TEST(ChartLegibility, TheHeadingComparisonsTextsNeitherOverlapNorAreClipped) {

@@ -102,7 +102,11 @@ void TimeChartView::fit_legend() {
     if (!marker->isVisible()) continue;
     row_px += metrics.horizontalAdvance(marker->label()) + metrics.height() + kEntryMargins_px;
   }
-  const Qt::Alignment wanted = row_px <= width() ? Qt::AlignTop : Qt::AlignRight;
+  // A short chart (the depth dock in the planning mode) keeps its height for the plot, whose
+  // axis titles are elided below about 70 pixels: its legend goes beside it.
+  constexpr int kShortChart_px = 200;
+  const Qt::Alignment wanted =
+      row_px <= width() && height() >= kShortChart_px ? Qt::AlignTop : Qt::AlignRight;
   if (legend->alignment() != wanted) legend->setAlignment(wanted);
 }
 
