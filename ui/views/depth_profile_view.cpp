@@ -74,6 +74,7 @@ DepthProfileView::DepthProfileView(DiveDocument* document, TimeCursor* cursor, Q
   fast_ascent_legend_->attachAxis(time_axis());
   fast_ascent_legend_->attachAxis(depth_axis_);
 
+  set_legend_beside_when_short(true);  // two entries; the planning mode's dock is short
   connect(this, &TimeChartView::visible_span_changed, this, &DepthProfileView::refill);
   // After the layout that changed the plot, not inside it: new ticks change the labels' width
   // and so the layout again, which Qt Charts does not expect from within its own.

@@ -98,15 +98,21 @@ void TimeChartView::fit_legend() {
   constexpr double kEntryMargins_px = 20.0;
   constexpr double kLegendMargins_px = 24.0;
   double row_px = kLegendMargins_px;
+  double column_px = 0.0;  // the widest entry, when they stand one under the other
   for (const QLegendMarker* marker : legend->markers()) {
     if (!marker->isVisible()) continue;
-    row_px += metrics.horizontalAdvance(marker->label()) + metrics.height() + kEntryMargins_px;
+    const double entry_px =
+        metrics.horizontalAdvance(marker->label()) + metrics.height() + kEntryMargins_px;
+    row_px += entry_px;
+    column_px = std::max(column_px, entry_px + kLegendMargins_px);
   }
   // A short chart (the depth dock in the planning mode) keeps its height for the plot, whose
-  // axis titles are elided below about 70 pixels: its legend goes beside it.
+  // axis titles are elided below about 70 pixels: its legend goes beside it when the plot keeps
+  // most of the width.
   constexpr int kShortChart_px = 200;
-  const Qt::Alignment wanted =
-      row_px <= width() && height() >= kShortChart_px ? Qt::AlignTop : Qt::AlignRight;
+  const bool short_and_wide =
+      legend_beside_when_short_ && height() < kShortChart_px && column_px <= 0.3 * width();
+  const Qt::Alignment wanted = row_px <= width() && !short_and_wide ? Qt::AlignTop : Qt::AlignRight;
   if (legend->alignment() != wanted) legend->setAlignment(wanted);
 }
 

@@ -36,6 +36,10 @@ class TimeChartView : public QChartView {
   // (Qt Charts elides entries that do not fit, to "smoot..."). Called on resize; subclasses call
   // it when their series change.
   void fit_legend();
+  // Also beside the plot when the chart is short (under 200 px) and the legend's column leaves
+  // the plot most of the width: a chart of few entries, e.g. the depth profile in the planning
+  // mode's short dock, whose axis titles would be elided by a legend above.
+  void set_legend_beside_when_short(bool beside) { legend_beside_when_short_ = beside; }
 
   // Scene x of a track time, and back.
   [[nodiscard]] double scene_x_of(double t_s) const;
@@ -76,6 +80,7 @@ class TimeChartView : public QChartView {
   double to_s_ = 1.0;
   bool scrubbing_ = false;
   double filled_width_px_ = 0.0;
+  bool legend_beside_when_short_ = false;
 };
 
 // A value axis from `low` to `high` with a tick every `step` (anchored at 0). Qt Charts lays
