@@ -55,9 +55,15 @@ MainWindow::MainWindow(QWidget* parent, Layout layout)
   setObjectName("main_window");
   setAcceptDrops(true);
   resize(1400, 900);
-  track_3d_ = new Track3dView(document_, cursor_, this);
+  {
+    const StepTrace step("3-D view constructed");
+    track_3d_ = new Track3dView(document_, cursor_, this);
+  }
   setCentralWidget(track_3d_);
-  build_docks();
+  {
+    const StepTrace step("docks built (plan, summary, charts, planner)");
+    build_docks();
+  }
 
   timeline_ = new TimelineBar(document_, cursor_, this);
   auto* timeline_bar = new QToolBar(tr("Timeline"), this);

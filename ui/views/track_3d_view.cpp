@@ -12,6 +12,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
+#include <optional>
 
 #include "models/dive_document.hpp"
 #include "models/series_sampling.hpp"
@@ -33,6 +34,9 @@ Track3dView::Track3dView(DiveDocument* document, TimeCursor* cursor, QWidget* pa
       document_(document),
       cursor_(cursor),
       scene_(std::make_unique<TrackScene>()) {
+  // The window's first widgets are these controls: their step includes Qt's style and font
+  // database (about 50 ms in docs/benchmarks-ui.md), the VTK widget's its render window.
+  std::optional<StepTrace> step(std::in_place, "3-D view: controls (the window's first widgets)");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
@@ -70,12 +74,14 @@ Track3dView::Track3dView(DiveDocument* document, TimeCursor* cursor, QWidget* pa
   controls->addStretch(1);
   layout->addLayout(controls);
 
+  step.emplace("3-D view: VTK widget");
   vtk_ = new VtkViewWidget(this);
   vtk_->setObjectName("vtk_view");
   // A tooltip, not a label in the controls' row: that row must fit a narrow window.
   vtk_->setToolTip(tr("drag: rotate · wheel: zoom · shift-drag: pan · click: move the cursor"));
   scene_->attach(vtk_->render_window());
   layout->addWidget(vtk_, 1);
+  step.reset();
 
   settle_timer_ = new QTimer(this);
   settle_timer_->setSingleShot(true);
