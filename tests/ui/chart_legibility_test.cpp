@@ -8,17 +8,14 @@
 
 #include <QAbstractAxis>
 #include <QChart>
-#include <QGraphicsScene>
-#include <QGraphicsSimpleTextItem>
-#include <QGraphicsTextItem>
 #include <QTest>
-#include <QTextDocument>
 #include <functional>
 #include <memory>
 
 #include "models/dive_document.hpp"
 #include "models/dive_loader.hpp"
 #include "models/time_cursor.hpp"
+#include "support/chart_texts.hpp"
 #include "support/window_fixture.hpp"
 #include "views/curve_chart_view.hpp"
 #include "views/depth_profile_view.hpp"
@@ -35,6 +32,9 @@ namespace {
 // little more.
 const QSize kSizes[] = {{640, 400},  {1280, 800}, {1600, 1000}, {1280, 210},
                         {1280, 250}, {1600, 290}, {1600, 320}};
+// The depth dock in the planning mode at 1280x800: the depth profile only (the charts of the
+// tabs behind it are shown one at a time there, ChartStack).
+const QSize kPlanningDepthDock(1280, 170);
 
 // The small simulated dive (600 s at 20 Hz, log and truth), processed as the window does: every
 // heading method, the truth and the filtered signals are there.
@@ -54,51 +54,18 @@ struct SmallDiveDocument {
   }
 };
 
-struct TextBox {
-  QString text;
-  QRectF box;  // in the chart view's widget pixels
-};
-
-// The tight box of a text item, mapped to the view (rotated titles too).
-QRectF tight_box(const QGraphicsItem* item, const QChartView* view) {
-  QRectF local = item->boundingRect();
-  if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item)) {
-    const double margin = text->document()->documentMargin();
-    local.adjust(margin, margin, -margin, -margin);
-  }
-  const QPolygonF scene = item->mapToScene(local);
-  return view->mapFromScene(scene).boundingRect();
-}
-
-QString text_of(const QGraphicsItem* item) {
-  if (const auto* text = dynamic_cast<const QGraphicsTextItem*>(item)) return text->toPlainText();
-  if (const auto* simple = dynamic_cast<const QGraphicsSimpleTextItem*>(item))
-    return simple->text();
-  return {};
-}
-
-// Every shown text of a chart view (Qt Charts makes each one a text item in the scene).
-std::vector<TextBox> chart_texts(const QChartView* view) {
-  std::vector<TextBox> out;
-  for (const QGraphicsItem* item : view->scene()->items()) {
-    if (!item->isVisible() || item->effectiveOpacity() == 0.0) continue;
-    const QString text = text_of(item).trimmed();
-    if (text.isEmpty()) continue;
-    out.push_back({text, tight_box(item, view)});
-  }
-  return out;
-}
-
-std::string describe(const TextBox& t) {
-  return "'" + t.text.toStdString() + "' at " + std::to_string(int(t.box.x())) + "," +
-         std::to_string(int(t.box.y())) + " " + std::to_string(int(t.box.width())) + "x" +
-         std::to_string(int(t.box.height()));
-}
+using test::chart_look;
+using test::chart_texts;
+using test::describe;
+using test::TextBox;
 
 // Renders `widget` at every size and checks the texts of each chart it shows.
 void check_every_size(QWidget& widget, const std::function<std::vector<QChartView*>()>& charts,
-                      const std::string& view_name, std::size_t fewest_texts) {
-  for (const QSize size : kSizes) {
+                      const std::string& view_name, std::size_t fewest_texts,
+                      const std::vector<QSize>& extra_sizes = {}) {
+  std::vector<QSize> sizes(std::begin(kSizes), std::end(kSizes));
+  sizes.insert(sizes.end(), extra_sizes.begin(), extra_sizes.end());
+  for (const QSize size : sizes) {
     widget.resize(size);
     widget.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&widget));
@@ -109,8 +76,8 @@ void check_every_size(QWidget& widget, const std::function<std::vector<QChartVie
       QTest::qWait(50);
       std::vector<QString> now;
       for (QChartView* chart : charts()) {
-        for (const TextBox& t : chart_texts(chart))
-          now.push_back(t.text + QString(" %1,%2").arg(t.box.x()).arg(t.box.y()));
+        const std::vector<QString> look = chart_look(chart);
+        now.insert(now.end(), look.begin(), look.end());
       }
       if (look > 0 && now == last) break;
       last = std::move(now);
@@ -154,8 +121,8 @@ TEST(ChartLegibility, TheDepthProfilesTextsNeitherOverlapNorAreClipped) {
   DepthProfileView view(&document, &cursor);
   view.setObjectName("depth_chart");
   // Axis titles, at least 3 tick labels on each of three axes, two legend entries.
-  check_every_size(
-      view, [&] { return std::vector<QChartView*>{&view}; }, "depth profile", 14);
+  check_every_size(view, [&] { return std::vector<QChartView*>{&view}; }, "depth profile", 14,
+                   {kPlanningDepthDock});
 }
 
 TEST(ChartLegibility, TheHeadingComparisonsTextsNeitherOverlapNorAreClipped) {
