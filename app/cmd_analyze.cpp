@@ -75,7 +75,7 @@ std::string signals_csv(const SensorLog& log, const ModeFeatures& f,
                         const std::vector<MotionMode>& modes, double declination_deg) {
   std::string out =
       "t_s,ax_band_mps2,ay_band_mps2,az_band_mps2,magnitude_mps2,magnitude_band_mps2,"
-      "magnitude_smooth_mps2,heading_deg,mode,settled\n";
+      "magnitude_smooth_mps2,heading_deg,mode,settled,forward_accel_mps2\n";
   const std::vector<Eigen::Vector3d> mag = frame_mag(log, f);
   const double nan = std::nan("");
   for (std::size_t k = 0; k < f.size(); ++k) {
@@ -96,7 +96,9 @@ std::string signals_csv(const SensorLog& log, const ModeFeatures& f,
     append_fixed(out, magnetic_heading_deg(f.gravity_dir[k], mag[k], declination_deg), 2);
     out += ',';
     out += to_string(modes[k]);
-    out += settled ? ",1\n" : ",0\n";
+    out += settled ? ",1," : ",0,";
+    append_number(out, f.forward_accel_mps2[k], 6);  // the glide rule's deceleration
+    out += '\n';
   }
   return out;
 }

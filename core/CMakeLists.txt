@@ -14,3 +14,8 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/geo/geomagnetic_model.cp
 install(FILES ${PROJECT_SOURCE_DIR}/resources/magnetic/wmm2025.wmm
               ${PROJECT_SOURCE_DIR}/resources/magnetic/wmm2025.wmm.cof
         DESTINATION share/divenav/magnetic)
+# The learned motion-mode classifier's forest (scripts/train_mode_forest.sh), found the same way
+# (core/modes/learned_mode_classifier).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/modes/learned_mode_classifier.cpp PROPERTIES
+  COMPILE_DEFINITIONS DIVENAV_SOURCE_MODES_DIR="${PROJECT_SOURCE_DIR}/resources/modes")
+install(FILES ${PROJECT_SOURCE_DIR}/resources/modes/mode_forest.yml.gz DESTINATION share/divenav/modes)

@@ -1,7 +1,7 @@
 #include "eval/simulated_mode_score.hpp"
 
 #include "calib/device_calibration.hpp"
-#include "modes/mode_detector.hpp"
+#include "modes/learned_mode_classifier.hpp"
 
 namespace divenav {
 namespace {
@@ -19,20 +19,27 @@ long truth_kicks(const Simulation& sim) {
 
 }  // namespace
 
-ModeScore score_simulated_modes(const SimulationSettings& settings) {
+SimulatedModeLog simulate_mode_log(const SimulationSettings& settings) {
   const Simulation sim = simulate(settings);
-  SensorLog log = sim.log;
+  SimulatedModeLog out;
+  out.log = sim.log;
   CalibrationSettings calibration;
   calibration.estimate_mag = false;
   calibration.measure_noise = false;
-  apply_calibration(log, calibrate_device(log, calibration));
-  const Platform platform =
-      sim.scenario.platform == "vehicle" ? Platform::vehicle : Platform::diver;
-  const ModeDetection detection = detect_motion_modes(log, mode_settings_for(platform));
-  std::vector<MotionMode> truth;
-  truth.reserve(sim.truth.states.size());
-  for (const TruthState& state : sim.truth.states) truth.push_back(state.mode);
-  return score_modes(truth, detection.mode_per_row, truth_kicks(sim),
+  apply_calibration(out.log, calibrate_device(out.log, calibration));
+  out.platform = sim.scenario.platform == "vehicle" ? Platform::vehicle : Platform::diver;
+  out.truth_per_row.reserve(sim.truth.states.size());
+  for (const TruthState& state : sim.truth.states) out.truth_per_row.push_back(state.mode);
+  out.truth_kicks = truth_kicks(sim);
+  return out;
+}
+
+ModeScore score_simulated_modes(const SimulationSettings& settings, const ModeScoring& scoring) {
+  const SimulatedModeLog run = simulate_mode_log(settings);
+  ModeSettings modes = mode_settings_for(run.platform);
+  if (scoring.adjust) scoring.adjust(modes);
+  const ModeDetection detection = detect_motion_modes(run.log, modes, scoring.classifier);
+  return score_modes(run.truth_per_row, detection.mode_per_row, run.truth_kicks,
                      static_cast<long>(detection.kicks.size()));
 }
 

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "io/resource_path.hpp"
+
 namespace divenav {
 namespace {
 
@@ -32,16 +34,11 @@ double decimal_year(int year, unsigned month, unsigned day) {
 }  // namespace
 
 std::vector<std::filesystem::path> magnetic_model_search_path() {
-  std::vector<std::filesystem::path> dirs;
-  if (const char* env = std::getenv("DIVENAV_MAGNETIC_DIR"); env != nullptr && *env != '\0')
-    dirs.emplace_back(env);
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) dirs.push_back(exe.parent_path().parent_path() / "share" / "divenav" / "magnetic");
 #ifdef DIVENAV_SOURCE_MAGNETIC_DIR
-  dirs.emplace_back(DIVENAV_SOURCE_MAGNETIC_DIR);
+  return resource_search_path("DIVENAV_MAGNETIC_DIR", "magnetic", DIVENAV_SOURCE_MAGNETIC_DIR);
+#else
+  return resource_search_path("DIVENAV_MAGNETIC_DIR", "magnetic", nullptr);
 #endif
-  return dirs;
 }
 
 std::optional<std::filesystem::path> find_magnetic_model(const std::string& name) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 
+#include "modes/learned_mode_classifier.hpp"
 #include "signal/moving_window.hpp"
 
 namespace divenav {
@@ -139,13 +140,28 @@ void diver_glides(const ModeFeatures& f, const ModeSettings& s, std::vector<Moti
   for (std::size_t r = 1; r < runs.size(); ++r) {
     const Run& run = runs[r];
     if (run.mode != MotionMode::rest || runs[r - 1].mode != MotionMode::kick) continue;
+    // Only after kicking that will stay kicking: a flicker shorter than `min_kick_s` (the 36 s
+    // band rings for about 2 s around the surface figure-eight) is merged away later and leaves
+    // no coast behind.
+    if (runs[r - 1].end - runs[r - 1].first < frames(s.min_kick_s)) continue;
     const std::size_t probe_first = run.first + frames(s.glide_probe_s - 1.0);
     const std::size_t probe_end = run.first + frames(s.glide_probe_s + 1.0);
     std::size_t glide_end = run.end;  // short pauses: a coast throughout
     if (probe_end <= run.end) {
       double decel = 0.0;
       for (std::size_t i = probe_first; i < probe_end; ++i) decel -= forward[i];
-      if (decel / static_cast<double>(probe_end - probe_first) < s.glide_decel_mps2) continue;
+      decel /= static_cast<double>(probe_end - probe_first);
+      if (decel < s.glide_decel_mps2) continue;
+      // The shape of the slowing: a coast's deceleration decays with the drag's time constant
+      // (τ ≥ 2 s), a stop's within a second, so at the probe a coast keeps e^(-(probe - 1) / τ)
+      // of its first two seconds' deceleration (0.18 for τ = 2 s, 0.03 for τ = 1 s). This
+      // separates them where the phone's few-hundredths of a m/s² of bias in the forward
+      // acceleration (its gravity estimate) reach the probe's threshold.
+      if (s.glide_shape_ratio > 0.0) {
+        double early = 0.0;
+        for (std::size_t i = run.first; i < run.first + frames(2.0); ++i) early -= forward[i];
+        if (decel < s.glide_shape_ratio * early / static_cast<double>(frames(2.0))) continue;
+      }
       const std::size_t limit = std::min(run.end, run.first + frames(s.max_glide_s));
       std::size_t calm = 0;
       glide_end = limit;
@@ -288,7 +304,8 @@ std::size_t ModeDetection::count(MotionMode mode) const {
   return static_cast<std::size_t>(std::count(mode_per_row.begin(), mode_per_row.end(), mode));
 }
 
-ModeDetection detect_motion_modes(const SensorLog& log, const ModeSettings& settings) {
+ModeDetection detect_motion_modes(const SensorLog& log, const ModeSettings& settings,
+                                  const LearnedModeClassifier* learned) {
   ModeDetection out;
   out.features = compute_mode_features(log, settings.features);
   const ModeFeatures& f = out.features;
@@ -301,6 +318,11 @@ ModeDetection detect_motion_modes(const SensorLog& log, const ModeSettings& sett
     labels = vehicle_labels(f, settings);  // no band-passed feature: no long transient
     enforce_minimum_durations(f, settings, labels);
     out.kicks = push_cycles(f, labels);
+  } else if (learned != nullptr) {
+    labels = learned->classify(f);
+    hold_over_transients(f, labels);
+    enforce_minimum_durations(f, settings, labels);
+    out.kicks = detect_kick_cycles(f, labels, settings.cycles);
   } else {
     labels = first_labels(f, settings);
     refine_kick_edges(f, settings, labels);

@@ -50,11 +50,13 @@ struct ModeSettings {
   // Diver glide (see mode_detector.cpp): the mean forward deceleration `glide_probe_s` ± 1 s
   // into a quiet stretch after kicking decides coast (above `glide_decel_mps2`) or stop; a coast
   // then lasts until the deceleration stays below `glide_end_decel_mps2` for `glide_settle_s`,
-  // at most `max_glide_s`.
+  // at most `max_glide_s`. A coast also keeps at least `glide_shape_ratio` of the deceleration
+  // of its first 2 s at the probe (a stop brakes within a second).
   double glide_probe_s = 4.4;  // 4 s after the kicking's end as found, which now leads by 0.4 s
   double glide_decel_mps2 = 0.022;
   double glide_end_decel_mps2 = 0.01;
   double glide_settle_s = 2.0;
+  double glide_shape_ratio = 0.2;  // e^(-3.4 s / τ) for a coast's τ = 2.1 s (mode_detector.cpp)
   double max_glide_s = 15.0;
   double min_kick_s = 2.0;  // shortest runs kept; shorter ones join their neighbours
   double min_rest_s = 3.0;
@@ -76,7 +78,13 @@ struct ModeDetection {
   [[nodiscard]] std::size_t count(MotionMode mode) const;
 };
 
+class LearnedModeClassifier;
+
+// With a learned classifier (learned_mode_classifier.hpp) a diver's or walker's frames are
+// labelled by it instead of the rules; the end-hold, the minimum durations and the kick cycles
+// are the same. A vehicle always uses its rules.
 [[nodiscard]] ModeDetection detect_motion_modes(const SensorLog& log,
-                                                const ModeSettings& settings = {});
+                                                const ModeSettings& settings = {},
+                                                const LearnedModeClassifier* learned = nullptr);
 
 }  // namespace divenav

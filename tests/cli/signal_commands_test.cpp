@@ -40,7 +40,7 @@ TEST(SignalCommands, AnalyzeWritesTheSeedSignals) {
   const std::string signals = read_text(dir / "analysis" / "signals.csv");
   EXPECT_EQ(signals.substr(0, signals.find('\n')),
             "t_s,ax_band_mps2,ay_band_mps2,az_band_mps2,magnitude_mps2,magnitude_band_mps2,"
-            "magnitude_smooth_mps2,heading_deg,mode,settled");
+            "magnitude_smooth_mps2,heading_deg,mode,settled,forward_accel_mps2");
   // 100 Hz log brought to 20 Hz frames: about a fifth of the rows.
   const std::size_t log_rows = line_count(read_text(dir / "log.csv"));
   EXPECT_NEAR(static_cast<double>(line_count(signals)), log_rows / 5.0, 5.0);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 #include "eval/mode_evaluation.hpp"
 #include "eval/simulated_mode_score.hpp"
@@ -162,6 +163,40 @@ TEST(ModeDetector, SlowKickFamilyDive) {
   EXPECT_GT(score.accuracy(), 0.95) << format_mode_score(score);
   EXPECT_GT(score.recall(MotionMode::kick), 0.97) << format_mode_score(score);
   EXPECT_LT(score.kick_count_error(), 0.03) << format_mode_score(score);
+}
+
+// A diver who stops after kicking brakes within a second; one who coasts slows for seconds.
+// The phone's forward acceleration carries a few hundredths of a m/s² of bias, as much as the
+// glide probe's threshold: without the probe's shape test (glide_shape_ratio 0) this dive's
+// stops read as 15 s coasts, 3.8 % of its rest rows (docs/benchmarks.md, "the rest → glide
+// regression").
+TEST(ModeDetector, AStopAfterKickingIsRestNotACoast) {
+  const SimulationSettings settings = test::simulation_settings("dive", "phone", 0.0, 100.0, 213);
+  const ModeScore score = score_simulated_modes(settings);
+  const auto rest = static_cast<std::size_t>(MotionMode::rest);
+  const auto glide = static_cast<std::size_t>(MotionMode::glide);
+  const double rest_rows = static_cast<double>(
+      std::accumulate(score.counts[rest].begin(), score.counts[rest].end(), std::size_t{0}));
+  EXPECT_LT(static_cast<double>(score.counts[rest][glide]) / rest_rows, 0.02)
+      << format_mode_score(score);
+  EXPECT_GT(score.recall(MotionMode::glide), 0.6) << format_mode_score(score);
+}
+
+// The 36 s kick band rings for about 2 s around the surface figure-eight; the flicker of kick it
+// leaves is merged away, and must not leave a coast behind (it did: 9 s of glide on this dive).
+TEST(ModeDetector, NoCoastAfterTheSurfaceCalibration) {
+  const SimulatedModeLog run =
+      simulate_mode_log(test::simulation_settings("dive", "phone", 0.0, 100.0, 301));
+  const ModeDetection d = detect_motion_modes(run.log);
+  const auto& truth = run.truth_per_row;
+  std::size_t row = 0;
+  while (row < truth.size() && truth[row] != MotionMode::unknown) ++row;
+  while (row < truth.size() && truth[row] == MotionMode::unknown) ++row;
+  std::size_t rest_rows = 0;
+  for (; row < truth.size() && truth[row] == MotionMode::rest; ++row, ++rest_rows) {
+    ASSERT_NE(d.mode_per_row[row], MotionMode::glide) << "t = " << run.log.t_s[row] << " s";
+  }
+  EXPECT_GT(rest_rows, 500u);  // the dive waits on the surface before it descends
 }
 
 TEST(ModeDetector, SimulatedBoardRides) {
