@@ -44,6 +44,8 @@ struct ProcessOptions {
   bool headings = false;
   bool no_smoother = false;
   bool quiet = false;
+  std::string modes = "rules";
+  std::string modes_model;
 };
 
 void declare(CLI::App& app, ProcessOptions& o) {
@@ -94,6 +96,14 @@ void declare(CLI::App& app, ProcessOptions& o) {
       ->type_name("METHOD");
   app.add_flag("--headings", o.headings,
                "also write headings.csv (every method's heading and sigma)");
+  app.add_option("--modes", o.modes,
+                 "motion modes by the rules or by the learned forest (docs/benchmarks.md "
+                 "compares them on held-out dives)")
+      ->check(CLI::IsMember({"rules", "learned"}))
+      ->capture_default_str();
+  app.add_option("--modes-model", o.modes_model,
+                 "with --modes learned: the forest file (default: the shipped one)")
+      ->type_name("FILE");
   app.add_flag("--no-smoother", o.no_smoother, "forward filter only (no backward smoothing pass)");
   app.add_flag("--quiet", o.quiet, "print nothing on success");
 }
@@ -125,6 +135,8 @@ ProcessSettings settings_from(const ProcessOptions& o) {
   ProcessSettings settings;
   settings.platform = platform_from_string(o.platform);
   settings.water = o.water == "sea" ? Water::sea : Water::fresh;
+  settings.learned_modes = o.modes == "learned";
+  settings.modes_model = o.modes_model;
   if (o.surface_pressure_hpa) settings.surface_pressure_hpa = *o.surface_pressure_hpa;
   if (o.declination_deg) settings.declination_deg = *o.declination_deg;
   if (const auto& stride = o.stride) {

@@ -36,6 +36,6 @@ for family in $FAMILIES; do
     echo "modes_classifier_table.sh: $family $grade" >&2
     IFS='|' read -r ra rg rr rk <<<"$(figures "$family" "$grade" rules)"
     IFS='|' read -r la lg lr lk <<<"$(figures "$family" "$grade" learned)"
-    echo "| $family, $grade | $trained | ${ra// /} / **${la// /}** | ${rg// /} / ${lg// /} | ${rr// /} / ${lr// /} | ${rk// /} / ${lk// /} |"
+    echo "| $family, $grade | $trained | ${ra// /} / ${la// /} | ${rg// /} / ${lg// /} | ${rr// /} / ${lr// /} | ${rk// /} / ${lk// /} |"
   done
 done

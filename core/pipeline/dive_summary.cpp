@@ -34,6 +34,7 @@ std::string summary_json(const DiveSummary& s) {
       {"distance_m", s.distance_m},
       {"max_depth_m", std::isnan(s.max_depth_m) ? nlohmann::json(nullptr) : nlohmann::json(s.max_depth_m)},
       {"kicks", s.kicks},
+      {"modes_classifier", s.modes_classifier},
       {"final_position",
        {{"east_m", s.final_position_enu_m.x()},
         {"north_m", s.final_position_enu_m.y()},

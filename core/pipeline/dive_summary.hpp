@@ -43,6 +43,7 @@ struct DiveSummary {
   std::optional<double> declination_deg;  // the one applied to the headings
   std::string declination_source;         // "given", "wmm2025", "none"
   std::string declination_detail;         // where and when the model was evaluated
+  std::string modes_classifier = "rules";  // "rules" or "learned: FILE"
   std::vector<std::string> warnings;
   std::vector<std::string> not_estimated;  // e.g. "depth: the log has no pressure sensor"
 };

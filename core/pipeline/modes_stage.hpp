@@ -11,7 +11,9 @@
 
 namespace divenav {
 
+// `learned`: the learned classifier instead of the rules (nullptr: the rules).
 [[nodiscard]] ModeDetection detect_grid_modes(const SampleGrid& grid, Platform platform,
-                                              StageNotes& notes);
+                                              StageNotes& notes,
+                                              const LearnedModeClassifier* learned = nullptr);
 
 }  // namespace divenav

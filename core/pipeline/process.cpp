@@ -1,5 +1,9 @@
 #include "pipeline/process.hpp"
 
+#include <optional>
+#include <stdexcept>
+
+#include "modes/learned_mode_classifier.hpp"
 #include "pipeline/modes_stage.hpp"
 #include "pipeline/sample_grid.hpp"
 #include "pipeline/track_assembly.hpp"
@@ -17,6 +21,24 @@ void take_notes(const StageNotes& notes, DiveSummary& summary) {
   summary.warnings.insert(summary.warnings.end(), notes.warnings.begin(), notes.warnings.end());
   summary.not_estimated.insert(summary.not_estimated.end(), notes.not_estimated.begin(),
                                notes.not_estimated.end());
+}
+
+// The learned mode classifier when asked for: the given forest or the shipped one; an error
+// naming the places searched when there is none.
+std::optional<LearnedModeClassifier> load_learned_modes(const ProcessSettings& settings,
+                                                        DiveSummary& summary) {
+  if (!settings.learned_modes) return std::nullopt;
+  std::optional<std::filesystem::path> path;
+  if (!settings.modes_model.empty()) path = settings.modes_model;
+  if (!path) path = find_mode_model();
+  if (!path) {
+    std::string searched;
+    for (const auto& dir : mode_model_search_path()) searched += " " + dir.string();
+    throw std::runtime_error(std::string("learned modes: no ") + kModeForestFile + " in" +
+                             searched + " (set DIVENAV_MODES_DIR)");
+  }
+  summary.modes_classifier = "learned: " + path->string();
+  return LearnedModeClassifier::load(*path);
 }
 
 // Gyro bias, accelerometer bias/scale and magnetometer hard/soft iron from the log itself
@@ -88,7 +110,8 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   r.headings = r.attitude.comparison;
   report(progress, cancel, 0.5, "motion modes");
   StageNotes mode_notes;
-  r.modes = detect_grid_modes(grid, settings.platform, mode_notes);
+  const std::optional<LearnedModeClassifier> learned = load_learned_modes(settings, r.summary);
+  r.modes = detect_grid_modes(grid, settings.platform, mode_notes, learned ? &*learned : nullptr);
   take_notes(mode_notes, r.summary);
   r.summary.kicks = r.modes.kicks.size();
   report(progress, cancel, 0.6, "position");

@@ -27,6 +27,10 @@ struct ProcessSettings {
   std::vector<SurfaceFix> extra_fixes;            // --fix, besides the log's own `# fix:` lines
   std::optional<AttitudeMethod> attitude_method;  // default: kBestAttitudeMethod
   bool compare_headings = false;  // also run every attitude method for the comparison view
+  // Motion modes by the rules (default) or by the learned forest (modes/learned_mode_classifier:
+  // `modes_model`, or the shipped one when empty); docs/benchmarks.md compares them.
+  bool learned_modes = false;
+  std::string modes_model;
 };
 
 // Called with a fraction in [0, 1] and the stage's name; may be called from a worker thread.

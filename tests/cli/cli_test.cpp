@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/file_text.hpp"
+#include "modes/motion_mode.hpp"
 #include "support/test_paths.hpp"
 #include "track/track_io.hpp"
 
@@ -43,6 +44,67 @@ TEST(Cli, SimulateThenProcessThenCompareThroughFiles) {
       0)
       << output;
   EXPECT_NE(output.find("rms_horizontal_m"), std::string::npos);
+}
+
+// `process --modes learned` labels the track with the shipped forest and says so in the summary;
+// a forest file that is not one is an error naming it, and nothing half-done is claimed.
+// The `mode` column of a simulation's truth.csv.
+std::vector<MotionMode> truth_modes(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<MotionMode> modes;
+  std::size_t column = std::string::npos;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = line.find(',', start);
+      fields.push_back(line.substr(start, comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (column == std::string::npos) {
+      column = static_cast<std::size_t>(std::find(fields.begin(), fields.end(), "mode") -
+                                        fields.begin());
+      continue;
+    }
+    modes.push_back(motion_mode_from_string(fields.at(column)).value_or(MotionMode::unknown));
+  }
+  return modes;
+}
+
+TEST(Cli, ProcessWithTheLearnedModes) {
+  const auto dir = test::scratch_dir("cli_learned_modes");
+  std::string output;
+  ASSERT_EQ(
+      test::run_divenav(
+          "simulate --scenario dive --duration 600 --seed 9 --grade phone --out " + dir.string(),
+          &output),
+      0)
+      << output;
+  const std::string log = (dir / "log.csv").string();
+  ASSERT_EQ(test::run_divenav(
+                "process " + log + " --modes learned --quiet --out " + (dir / "learned").string(),
+                &output),
+            0)
+      << output;
+  EXPECT_NE(
+      read_file_text(dir / "learned" / "summary.json").find("\"modes_classifier\": \"learned: "),
+      std::string::npos);
+  const Track learned = read_track_csv(dir / "learned" / "track.csv");
+  const std::vector<MotionMode> truth = truth_modes(dir / "truth.csv");
+  ASSERT_EQ(learned.mode.size(), truth.size());
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) same += learned.mode[i] == truth[i];
+  EXPECT_GT(static_cast<double>(same) / static_cast<double>(truth.size()), 0.95);
+
+  write(dir / "not_a_forest.yml", "%YAML:1.0\n---\ndivenav_feature_count: 2\n");
+  EXPECT_NE(test::run_divenav("process " + log + " --modes learned --modes-model " +
+                                  (dir / "not_a_forest.yml").string() + " --out " +
+                                  (dir / "bad").string(),
+                              &output),
+            0);
+  EXPECT_NE(output.find("not_a_forest.yml"), std::string::npos) << output;
 }
 
 // Without --out the outputs go to ./LOGNAME.divenav/ in the current folder: nothing is written
