@@ -13,7 +13,8 @@ install(FILES ${DIVENAV_RESOURCES}/divenav-mime.xml DESTINATION ${CMAKE_INSTALL_
         RENAME ${DIVENAV_APP_ID}.xml)
 install(DIRECTORY ${DIVENAV_RESOURCES}/icons/hicolor DESTINATION ${CMAKE_INSTALL_DATADIR}/icons)
 # Data the program reads at run time: core/CMakeLists.txt installs resources/magnetic (the World
-# Magnetic Model) to ${CMAKE_INSTALL_DATADIR}/divenav/magnetic; install_test.sh checks it is packaged.
+# Magnetic Model) to ${CMAKE_INSTALL_DATADIR}/divenav/magnetic and resources/modes (the learned mode
+# classifier's forest) to .../divenav/modes; install_test.sh checks both are packaged.
 
 # The manual page, generated from the commands' own help at every build of divenav.
 set(DIVENAV_MAN_PAGE ${CMAKE_CURRENT_BINARY_DIR}/divenav.1)

@@ -28,6 +28,8 @@ done
 if [ -d "$(dirname "$0")/../resources/magnetic" ]; then
   [ -d "$work/root/usr/share/divenav/magnetic" ] || fail "the package lacks /usr/share/divenav/magnetic"
 fi
+[ -f "$work/root/usr/share/divenav/modes/mode_forest.yml.gz" ] \
+  || fail "the package lacks /usr/share/divenav/modes/mode_forest.yml.gz (process --modes learned)"
 # The manual page documents the commands (it is generated from their help).
 for command in simulate process; do
   gzip -dc "$work/root/usr/share/man/man1/divenav.1.gz" | grep -q "^\.SS $command$" \
