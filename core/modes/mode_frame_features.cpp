@@ -71,6 +71,22 @@ void add_forward(const std::vector<double>& forward, double rate_hz,
   columns.push_back(after);
 }
 
+// x over its dive-wide 90th percentile (settled frames): a diver's activity relative to their own
+// kicking, which most of a dive is; a slow kicker's smaller accelerations then look alike.
+std::vector<double> relative_to_dive(const std::vector<double>& x, const ModeFeatures& f) {
+  std::vector<double> settled;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!f.transient[i]) settled.push_back(x[i]);
+  }
+  if (settled.empty()) return std::vector<double>(x.size(), 0.0);
+  const auto at = settled.begin() + static_cast<std::ptrdiff_t>(0.9 * (settled.size() - 1));
+  std::nth_element(settled.begin(), at, settled.end());
+  const double level = std::max(*at, 1e-6);
+  std::vector<double> out(x.size());
+  std::transform(x.begin(), x.end(), out.begin(), [level](double v) { return v / level; });
+  return out;
+}
+
 std::vector<double> absolute(const std::vector<double>& x) {
   std::vector<double> out(x.size());
   std::transform(x.begin(), x.end(), out.begin(), [](double v) { return std::abs(v); });
@@ -85,9 +101,10 @@ const std::vector<std::string>& mode_frame_feature_names() {
     for (const char* signal : {"accel_activity", "gyro_activity"}) {
       for (const std::string& name : context_names(signal)) out.push_back(name);
     }
-    for (const char* name : {"forward_mean1s", "forward_mean2s", "forward_mean4s",
-                             "forward_before4s", "forward_after4s", "vibration", "tilt_spread",
-                             "tilt_spread_nextmax8s", "turn_rate", "band_magnitude_abs"}) {
+    for (const char* name :
+         {"forward_mean1s", "forward_mean2s", "forward_mean4s", "forward_before4s",
+          "forward_after4s", "vibration", "tilt_spread", "tilt_spread_nextmax8s", "turn_rate",
+          "band_magnitude_abs", "accel_activity_mean4s_rel", "gyro_activity_mean4s_rel"}) {
       out.emplace_back(name);
     }
     return out;
@@ -105,6 +122,8 @@ std::vector<float> mode_frame_features(const ModeFeatures& f) {
   columns.push_back(window_max(f.tilt_spread_deg, 0, frames(8.0, f.rate_hz)));
   columns.push_back(f.turn_rate_radps);
   columns.push_back(moving_mean(absolute(f.band_magnitude_mps2), frames(1.0, f.rate_hz)));
+  columns.push_back(relative_to_dive(columns[2], f));  // accel activity, 4 s mean
+  columns.push_back(relative_to_dive(columns[9], f));  // gyro activity, 4 s mean
   const std::size_t width = columns.size();
   std::vector<float> out(f.size() * width);
   for (std::size_t c = 0; c < width; ++c) {
