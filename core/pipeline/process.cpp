@@ -1,7 +1,10 @@
 #include "pipeline/process.hpp"
 
 #include <future>
+#include <optional>
+#include <stdexcept>
 
+#include "modes/learned_mode_classifier.hpp"
 #include "pipeline/modes_stage.hpp"
 #include "pipeline/sample_grid.hpp"
 #include "pipeline/track_assembly.hpp"
@@ -19,6 +22,24 @@ void take_notes(const StageNotes& notes, DiveSummary& summary) {
   summary.warnings.insert(summary.warnings.end(), notes.warnings.begin(), notes.warnings.end());
   summary.not_estimated.insert(summary.not_estimated.end(), notes.not_estimated.begin(),
                                notes.not_estimated.end());
+}
+
+// The learned mode classifier when asked for: the given forest or the shipped one; an error
+// naming the places searched when there is none.
+std::optional<LearnedModeClassifier> load_learned_modes(const ProcessSettings& settings,
+                                                        DiveSummary& summary) {
+  if (!settings.learned_modes) return std::nullopt;
+  std::optional<std::filesystem::path> path;
+  if (!settings.modes_model.empty()) path = settings.modes_model;
+  if (!path) path = find_mode_model();
+  if (!path) {
+    std::string searched;
+    for (const auto& dir : mode_model_search_path()) searched += " " + dir.string();
+    throw std::runtime_error(std::string("learned modes: no ") + kModeForestFile + " in" +
+                             searched + " (set DIVENAV_MODES_DIR)");
+  }
+  summary.modes_classifier = "learned: " + path->string();
+  return LearnedModeClassifier::load(*path);
 }
 
 // Gyro bias, accelerometer bias/scale and magnetometer hard/soft iron from the log itself
@@ -88,8 +109,10 @@ ProcessResult process_log(const SensorLog& log, const ProcessSettings& settings,
   // The modes read only the grid, so they run on the second core beside the attitude (0.2 s of
   // a 2-hour dive's 0.6 s for the two); notes are taken in the same order as before.
   StageNotes mode_notes;
-  auto modes = std::async(std::launch::async, [&grid, &settings, &mode_notes] {
-    return detect_grid_modes(grid, settings.platform, mode_notes);
+  // Loaded here, not on the worker: a missing or foreign forest file is the caller's error.
+  const std::optional<LearnedModeClassifier> learned = load_learned_modes(settings, r.summary);
+  auto modes = std::async(std::launch::async, [&grid, &settings, &mode_notes, &learned] {
+    return detect_grid_modes(grid, settings.platform, mode_notes, learned ? &*learned : nullptr);
   });
   r.attitude = estimate_grid_attitude(grid, r.calibration, settings, r.site.declination);
   r.modes = modes.get();
