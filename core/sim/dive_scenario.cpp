@@ -170,9 +170,7 @@ Scenario make_dive_scenario(const ScenarioSettings& settings) {
   DiverMotion diver(scenario.path, body, scenario.current_enu_mps, settings.seed ^ 0x5eedULL,
                     settings.field, plan.total_s());
   diver.set_heading_deg(plan.heading_deg);
-  scenario.path.push(Eigen::Vector3d::Zero(),
-                     attitude_from_heading_pitch_roll(plan.heading_deg, 0, 0), MotionMode::rest, 0,
-                     0.0);
+  diver.start(plan.segments.front());
   for (const DiveSegment& segment : plan.segments) diver.run(segment);
   scenario.fix_times_s = {0.0, scenario.path.duration_s()};
   return scenario;

@@ -186,10 +186,16 @@ void DiverMotion::step(const DiveSegment& segment, double segment_time_s) {
       speed_mps_ * dt * Eigen::Vector2d(std::sin(heading_rad), std::cos(heading_rad));
   drift_enu_m_ += current_now_enu_mps() * dt;
   t_s_ += dt;
-  const Eigen::Vector3d position =
-      Eigen::Vector3d(water_position_en_m_.x(), water_position_en_m_.y(), -depth_m_) +
-      drift_enu_m_ + body_offset_m();
-  path_.push(position, attitude(segment, segment_time_s), segment.mode, kicks_, speed_mps_);
+  path_.push(position_enu_m(), attitude(segment, segment_time_s), segment.mode, kicks_, speed_mps_);
+}
+
+Eigen::Vector3d DiverMotion::position_enu_m() const {
+  return Eigen::Vector3d(water_position_en_m_.x(), water_position_en_m_.y(), -depth_m_) +
+         drift_enu_m_ + body_offset_m();
+}
+
+void DiverMotion::start(const DiveSegment& first) {
+  path_.push(position_enu_m(), attitude(first, 0.0), MotionMode::rest, kicks_, speed_mps_);
 }
 
 }  // namespace divenav

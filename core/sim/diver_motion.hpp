@@ -44,6 +44,10 @@ class DiverMotion {
   DiverMotion(KinematicPath& path, const DiverBody& body, const Eigen::Vector3d& current_enu_mps,
               std::uint64_t seed, const FieldConditions& field = {},
               double planned_duration_s = 0.0);
+  // The path's first node, at rest at the start of `first` with the attitude the following
+  // steps continue (mounting included): a node composed elsewhere differs from the next one by
+  // the mounting rotation, which the central differences read as a gyro spike of up to 200 rad/s.
+  void start(const DiveSegment& first);
   void run(const DiveSegment& segment);
   [[nodiscard]] double time_s() const { return t_s_; }
   [[nodiscard]] double depth_m() const { return depth_m_; }
@@ -52,6 +56,7 @@ class DiverMotion {
 
  private:
   void step(const DiveSegment& segment, double segment_time_s);
+  [[nodiscard]] Eigen::Vector3d position_enu_m() const;
   void update_heading(const DiveSegment& segment, double dt);
   void update_speed(const DiveSegment& segment, double dt);
   void update_depth(const DiveSegment& segment, double dt);

@@ -5,7 +5,10 @@
 #include <cmath>
 
 #include "geo/earth_model.hpp"
+#include "io/log_reader.hpp"
+#include "io/log_writer.hpp"
 #include "math/rotation.hpp"
+#include "sim/scenario.hpp"
 #include "support/simulation_settings.hpp"
 
 namespace divenav {
@@ -113,6 +116,21 @@ TEST(Simulator, SensorErrorsFollowTheGrade) {
   const double sigma = std::sqrt(sum_sq / n - (sum / n) * (sum / n));
   EXPECT_NEAR(sigma, grade.gyro.noise_density * 10.0, 0.1 * grade.gyro.noise_density * 10.0);
   EXPECT_NEAR(sum / n, sim.errors.gyro_bias_radps.x(), 3e-4);
+}
+
+// Every family's dive, written as a log file and read back, passes the reader's checks: the
+// first row of a mounted device once held a gyro reading of up to 200 rad/s (node 0 of the path
+// lacked the mounting), so `divenav process` refused every simulated log of the askew and field
+// families. The first row's rate must also be like the second's.
+TEST(Simulator, EveryFamilysLogReadsBackAndStartsWithoutASpike) {
+  for (const std::string& family : model_family_names()) {
+    SimulationSettings settings = test::simulation_settings("dive", "ideal", 420.0, 20.0, 5);
+    apply_model_family(settings.scenario, family);
+    const Simulation sim = simulate(settings);
+    ASSERT_GT(sim.log.size(), 2u);
+    EXPECT_LT((sim.log.gyro_radps[0] - sim.log.gyro_radps[1]).norm(), 0.5) << family;
+    EXPECT_NO_THROW((void)parse_sensor_log(format_sensor_log(sim.log), family)) << family;
+  }
 }
 
 TEST(Simulator, RejectsUnknownNames) {
