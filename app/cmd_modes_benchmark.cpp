@@ -95,15 +95,9 @@ void adjust(const ModesBenchmarkOptions& o, ModeSettings& s) {
 
 std::optional<LearnedModeClassifier> load_classifier(const ModesBenchmarkOptions& o) {
   if (o.classifier != "learned") return std::nullopt;
-  std::optional<std::filesystem::path> path = o.model;
-  if (!path) path = find_mode_model();
-  if (!path) {
-    std::string searched;
-    for (const auto& dir : mode_model_search_path()) searched += " " + dir.string();
-    throw std::runtime_error(std::string("no ") + kModeForestFile + " in" + searched +
-                             " (give --model FILE or set DIVENAV_MODES_DIR)");
-  }
-  return LearnedModeClassifier::load(*path);
+  return LearnedModeClassifier::load(
+      mode_model_path(o.model ? std::optional<std::filesystem::path>(*o.model) : std::nullopt,
+                      "give --model FILE or set DIVENAV_MODES_DIR"));
 }
 
 int run_modes_benchmark(const ModesBenchmarkOptions& o) {

@@ -151,4 +151,14 @@ std::optional<std::filesystem::path> find_mode_model() {
   return std::nullopt;
 }
 
+std::filesystem::path mode_model_path(const std::optional<std::filesystem::path>& given,
+                                      std::string_view hint) {
+  if (given) return *given;
+  if (auto found = find_mode_model()) return *found;
+  std::string searched;
+  for (const auto& dir : mode_model_search_path()) searched += " " + dir.string();
+  throw std::runtime_error(std::string("learned modes: no ") + kModeForestFile + " in" + searched +
+                           " (" + std::string(hint) + ")");
+}
+
 }  // namespace divenav

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "modes/mode_features.hpp"
@@ -57,5 +58,9 @@ class LearnedModeClassifier {
 // to the installed executable, then the source tree's resources/modes.
 [[nodiscard]] std::vector<std::filesystem::path> mode_model_search_path();
 [[nodiscard]] std::optional<std::filesystem::path> find_mode_model();
+// `given` when set, else the shipped forest; when there is none, throws std::runtime_error
+// naming the folders searched, then `hint` (how the caller's user can give the file).
+[[nodiscard]] std::filesystem::path mode_model_path(
+    const std::optional<std::filesystem::path>& given, std::string_view hint);
 
 }  // namespace divenav

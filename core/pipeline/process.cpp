@@ -29,17 +29,12 @@ void take_notes(const StageNotes& notes, DiveSummary& summary) {
 std::optional<LearnedModeClassifier> load_learned_modes(const ProcessSettings& settings,
                                                         DiveSummary& summary) {
   if (!settings.learned_modes) return std::nullopt;
-  std::optional<std::filesystem::path> path;
-  if (!settings.modes_model.empty()) path = settings.modes_model;
-  if (!path) path = find_mode_model();
-  if (!path) {
-    std::string searched;
-    for (const auto& dir : mode_model_search_path()) searched += " " + dir.string();
-    throw std::runtime_error(std::string("learned modes: no ") + kModeForestFile + " in" +
-                             searched + " (set DIVENAV_MODES_DIR)");
-  }
-  summary.modes_classifier = "learned: " + path->string();
-  return LearnedModeClassifier::load(*path);
+  const std::filesystem::path path = mode_model_path(
+      settings.modes_model.empty() ? std::nullopt
+                                   : std::optional<std::filesystem::path>(settings.modes_model),
+      "set DIVENAV_MODES_DIR");
+  summary.modes_classifier = "learned: " + path.string();
+  return LearnedModeClassifier::load(path);
 }
 
 // Gyro bias, accelerometer bias/scale and magnetometer hard/soft iron from the log itself
